@@ -1,0 +1,110 @@
+//! The library's error type: every message names the input field, the value and the allowed range.
+
+/// Errors returned by searisk's library functions.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// A numeric input is outside its allowed range (or is NaN or infinite).
+    #[error("{field} = {value} is out of range: allowed {allowed}")]
+    OutOfRange {
+        /// The input's name as the user wrote it (`ship.lpp_m`, `--hs`).
+        field: String,
+        /// The offending value, as text (so NaN and infinities print as such).
+        value: String,
+        /// The allowed range in words, with the unit.
+        allowed: String,
+    },
+    /// A required input is absent.
+    #[error("missing {field}: {hint}")]
+    Missing {
+        /// The input's name.
+        field: String,
+        /// What to give instead.
+        hint: String,
+    },
+    /// Two inputs contradict each other.
+    #[error("inconsistent input: {0}")]
+    Inconsistent(String),
+    /// A ship file (or other TOML input) could not be parsed; the message has line and column.
+    #[error("{0}")]
+    Parse(String),
+    /// A named point was asked for that the ship does not have.
+    #[error("unknown point `{name}`: the ship has {available}")]
+    UnknownPoint {
+        /// The name asked for.
+        name: String,
+        /// The names the ship does have, comma separated.
+        available: String,
+    },
+}
+
+/// Shorthand for results with the library's [`Error`].
+pub type Result<T> = std::result::Result<T, Error>;
+
+impl Error {
+    /// An [`Error::OutOfRange`] for `field` with the value and the allowed range.
+    pub fn out_of_range(field: impl Into<String>, value: f64, allowed: impl Into<String>) -> Self {
+        Error::OutOfRange {
+            field: field.into(),
+            value: format!("{value}"),
+            allowed: allowed.into(),
+        }
+    }
+}
+
+/// Checks that `value` is finite and strictly positive.
+pub fn require_positive(field: &str, value: f64, unit: &str) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::out_of_range(
+            field,
+            value,
+            format!("a finite value > 0 {unit}"),
+        ))
+    }
+}
+
+/// Checks that `value` is finite and inside `lo..=hi` (or `lo < value` when `open_lo`).
+pub fn require_in(
+    field: &str,
+    value: f64,
+    lo: f64,
+    hi: f64,
+    open_lo: bool,
+    unit: &str,
+) -> Result<f64> {
+    let lo_ok = if open_lo { value > lo } else { value >= lo };
+    if value.is_finite() && lo_ok && value <= hi {
+        Ok(value)
+    } else {
+        let open = if open_lo { "(" } else { "[" };
+        Err(Error::out_of_range(
+            field,
+            value,
+            format!("{open}{lo}, {hi}] {unit}").trim_end().to_string(),
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_name_field_value_and_range() {
+        let e = require_positive("ship.lpp_m", -3.0, "m").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "ship.lpp_m = -3 is out of range: allowed a finite value > 0 m"
+        );
+        let e = require_in("ship.block_coefficient", f64::NAN, 0.3, 1.0, true, "").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "ship.block_coefficient = NaN is out of range: allowed (0.3, 1]"
+        );
+        assert!(require_in("x", 1.0, 0.3, 1.0, true, "").is_ok());
+        assert!(require_in("x", 0.3, 0.3, 1.0, true, "").is_err());
+        assert!(require_in("x", 0.3, 0.3, 1.0, false, "").is_ok());
+    }
+}

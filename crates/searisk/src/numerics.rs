@@ -1,0 +1,79 @@
+//! Small numerically regular building blocks: shape functions with their series near zero, so
+//! that no formula divides zero by zero as k → 0 or α → 0.
+
+/// sin(u)/u, with its Taylor series for |u| < 1e-3 (error < 1e-19).
+pub fn sinc(u: f64) -> f64 {
+    if u.abs() < 1e-3 {
+        let u2 = u * u;
+        1.0 - u2 / 6.0 + u2 * u2 / 120.0
+    } else {
+        u.sin() / u
+    }
+}
+
+/// 3(sin u − u cos u)/u², the pitch-excitation shape of eq. (1.7): G = κ f (2/L)·this.
+/// Series u − u³/10 + u⁵/280 − u⁷/15120 for |u| < 0.05 (avoids the cancellation).
+pub fn pitch_shape(u: f64) -> f64 {
+    if u.abs() < 0.05 {
+        let u2 = u * u;
+        u * (1.0 - u2 / 10.0 + u2 * u2 / 280.0 - u2 * u2 * u2 / 15120.0)
+    } else {
+        3.0 * (u.sin() - u * u.cos()) / (u * u)
+    }
+}
+
+/// [1 − cos u − (u/2) sin u]/(4u²), the bending-moment shape of eq. (3.1) with u = k_eL/2
+/// (so the denominator is (k_eL)²). Series u²/96 − u⁴/1440 + u⁶/53760 for |u| < 0.1.
+pub fn bending_shape(u: f64) -> f64 {
+    if u.abs() < 0.1 {
+        let u2 = u * u;
+        u2 / 96.0 - u2 * u2 / 1440.0 + u2 * u2 * u2 / 53760.0
+    } else {
+        (1.0 - u.cos() - 0.5 * u * u.sin()) / (4.0 * u * u)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Checks that the series branch joins the direct formula at the switch point.
+    #[test]
+    fn series_and_direct_forms_agree_at_the_switch() {
+        let direct_pitch = |u: f64| 3.0 * (u.sin() - u * u.cos()) / (u * u);
+        let direct_bend = |u: f64| (1.0 - u.cos() - 0.5 * u * u.sin()) / (4.0 * u * u);
+        for u in [0.0499, 0.0501, 0.03] {
+            assert!((pitch_shape(u) / direct_pitch(u) - 1.0).abs() < 1e-9, "{u}");
+        }
+        for u in [0.0999_f64, 0.1001, 0.12, 0.2] {
+            // Direct form checked with the series at moderately small u (cancellation is small there).
+            let s = u * u / 96.0 - u.powi(4) / 1440.0 + u.powi(6) / 53760.0;
+            assert!(
+                (s / direct_bend(u) - 1.0).abs() < 1e-7,
+                "{u}: {s} vs {}",
+                direct_bend(u)
+            );
+        }
+        assert!((sinc(0.000999) - 0.000999f64.sin() / 0.000999).abs() < 1e-16);
+        assert_eq!(sinc(0.0), 1.0);
+        assert_eq!(pitch_shape(0.0), 0.0);
+        assert_eq!(bending_shape(0.0), 0.0);
+    }
+
+    #[test]
+    fn bending_shape_maximum_is_at_lambda_over_l_0_896() {
+        // closed-form.md §10 item 4: max of bracket/(k_eL)² = 0.0520479 at λ/L = 0.8961.
+        let (mut best, mut at) = (0.0, 0.0);
+        for i in 1..200_000 {
+            let u = i as f64 * 5e-5;
+            let b = bending_shape(u);
+            if b > best {
+                best = b;
+                at = u;
+            }
+        }
+        let lambda_over_l = std::f64::consts::PI / at; // u = kL/2 = πL/λ
+        assert!((best - 0.0520479).abs() < 1e-7, "{best}");
+        assert!((lambda_over_l - 0.8961).abs() < 1e-4, "{lambda_over_l}");
+    }
+}

@@ -1,0 +1,16 @@
+//! Closed-form seakeeping in the vertical plane (report §4.2.1.1–4.2.1.3; Jensen, Mansour &
+//! Olsen 2004; Jensen & Mansour 2002).
+//!
+//! Conventions (DESIGN.md): x forward from amidships, z up, pitch θ positive bow down, heading β
+//! 180° head seas, 0° following seas. A response is Re{a Φ e^{i|ϖ|t}} with the wave elevation at
+//! amidships a cos |ϖ|t; transfer functions are complex amplitudes per metre of wave amplitude.
+//! Vertical responses depend on β only through cos β, so they are port/starboard symmetric.
+
+pub mod bending;
+pub mod encounter;
+pub mod points;
+pub mod response;
+pub mod vertical;
+
+pub use encounter::Kinematics;
+pub use response::{FrequencyResponse, Quantity, ResponseId, ResponseModel};

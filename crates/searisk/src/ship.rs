@@ -1,0 +1,624 @@
+//! Ship particulars: the documented TOML ship file, its validation, and derived values.
+//!
+//! The file format (keys carry their unit; see `docs/ship-file.md`):
+//!
+//! ```toml
+//! [ship]
+//! name = "SuperSeaCat 3"
+//! lpp_m = 88.0
+//! breadth_waterline_m = 14.2
+//! draught_m = 2.6
+//! block_coefficient = 0.372      # or displacement_t; both given → must agree within 1 %
+//! waterplane_coefficient = 0.75
+//! kg_m = 6.5
+//! gm_t_m = 2.0
+//! radius_gyration_pitch_m = 24.2
+//! radius_gyration_roll_m = 6.8
+//! service_speed_kn = 38.0        # optional, like max_speed_kn
+//!
+//! [[point]]                      # x from amidships (forward +), y to port, z up from the calm waterline
+//! name = "FP"
+//! x_m = 44.0
+//! y_m = 0.0
+//! z_m = 8.1
+//! freeboard_m = 8.1              # optional: green water is counted where it is given
+//! local_draught_m = 1.2          # optional: slamming is counted where it is given
+//! ```
+//!
+//! Unknown keys are rejected so that typos are caught. Parsing a string is pure; reading the file
+//! is the caller's business.
+
+use serde::Deserialize;
+
+use crate::error::{require_in, require_positive, Error, Result};
+use crate::units::{froude_number, knots_to_ms, GRAVITY, RHO_SEAWATER};
+
+/// The `[ship]` table as written in the file (units in the key names).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShipSpec {
+    /// Ship name, for headers.
+    pub name: String,
+    /// Length between perpendiculars L [m].
+    pub lpp_m: f64,
+    /// Maximum waterline breadth B₀ [m].
+    pub breadth_waterline_m: f64,
+    /// Draught T [m].
+    pub draught_m: f64,
+    /// Block coefficient C_B = ∇/(L B₀ T) [-].
+    pub block_coefficient: Option<f64>,
+    /// Displacement Δ [t].
+    pub displacement_t: Option<f64>,
+    /// Waterplane coefficient C_wp = A_wp/(L B₀) [-].
+    pub waterplane_coefficient: f64,
+    /// Height of the centre of gravity above the keel KG [m].
+    pub kg_m: f64,
+    /// Transverse metacentric height GM_T [m].
+    pub gm_t_m: f64,
+    /// Pitch radius of gyration k_yy [m].
+    pub radius_gyration_pitch_m: f64,
+    /// Roll radius of gyration k_xx [m].
+    pub radius_gyration_roll_m: f64,
+    /// Service speed [kn].
+    pub service_speed_kn: Option<f64>,
+    /// Maximum speed [kn].
+    pub max_speed_kn: Option<f64>,
+    /// Moulded breadth [m] (informative).
+    pub breadth_moulded_m: Option<f64>,
+    /// Depth to the upper deck [m] (informative).
+    pub depth_m: Option<f64>,
+    /// Longitudinal centre of gravity from amidships, forward positive [m] (informative).
+    pub lcg_m: Option<f64>,
+    /// Water density ρ [kg/m³]; default 1025.
+    pub water_density_kg_m3: Option<f64>,
+}
+
+/// Model options (`[model]` table, optional).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelSpec {
+    /// Smith correction in eqs. (1.10) and (3.1): `"effective"` κ = exp(−k_e T) (default, as
+    /// printed in the report) or `"full"` κ = exp(−kT).
+    pub smith_factor: Option<SmithFactor>,
+}
+
+/// A `[[point]]` entry as written in the file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointSpec {
+    /// Name used on the command line (`--point NAME`) and in outputs.
+    pub name: String,
+    /// x from amidships, forward positive [m].
+    pub x_m: f64,
+    /// y from the centreline, to port positive [m].
+    pub y_m: f64,
+    /// z above the calm waterline [m].
+    pub z_m: f64,
+    /// Local freeboard for green water [m].
+    pub freeboard_m: Option<f64>,
+    /// Local draught for bottom slamming [m].
+    pub local_draught_m: Option<f64>,
+}
+
+/// The whole ship file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShipFile {
+    /// Main particulars.
+    pub ship: ShipSpec,
+    /// Model options.
+    #[serde(default)]
+    pub model: ModelSpec,
+    /// Named points.
+    #[serde(default)]
+    pub point: Vec<PointSpec>,
+}
+
+/// Which Smith correction factor κ the vertical model uses (closed-form.md §2, Option).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SmithFactor {
+    /// κ = exp(−k_e T), k_e = |k cos β|: eq. (1.10) as printed (default).
+    #[default]
+    Effective,
+    /// κ = exp(−kT): the full-depth decay, which gives Φ_w → 0 in short beam seas.
+    Full,
+}
+
+/// A validated point on the ship (SI).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Point {
+    /// Name.
+    pub name: String,
+    /// x from amidships, forward positive [m].
+    pub x: f64,
+    /// y to port [m].
+    pub y: f64,
+    /// z above the calm waterline [m].
+    pub z: f64,
+    /// Local freeboard [m], if given.
+    pub freeboard: Option<f64>,
+    /// Local draught [m], if given.
+    pub local_draught: Option<f64>,
+}
+
+/// Validated ship particulars, in SI units. Construct with [`Ship::from_toml`] or
+/// [`Ship::from_file`]; every field has passed its range check.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ship {
+    /// Name.
+    pub name: String,
+    /// Length between perpendiculars L [m].
+    pub lpp: f64,
+    /// Maximum waterline breadth B₀ [m].
+    pub breadth: f64,
+    /// Draught T [m].
+    pub draught: f64,
+    /// Block coefficient C_B [-].
+    pub block_coefficient: f64,
+    /// Displacement Δ as a mass [kg].
+    pub displacement: f64,
+    /// Waterplane coefficient C_wp [-].
+    pub waterplane_coefficient: f64,
+    /// KG [m].
+    pub kg: f64,
+    /// GM_T [m].
+    pub gm_t: f64,
+    /// Pitch radius of gyration [m]. The closed-form box model does not use it (a homogeneous
+    /// box has k_yy = L/√12); it is kept for the time-domain models.
+    pub radius_gyration_pitch: f64,
+    /// Roll radius of gyration [m].
+    pub radius_gyration_roll: f64,
+    /// Service speed [m/s].
+    pub service_speed: Option<f64>,
+    /// Maximum speed [m/s].
+    pub max_speed: Option<f64>,
+    /// Moulded breadth [m].
+    pub breadth_moulded: Option<f64>,
+    /// Depth [m].
+    pub depth: Option<f64>,
+    /// LCG from amidships, forward positive [m].
+    pub lcg: Option<f64>,
+    /// Water density ρ [kg/m³].
+    pub rho: f64,
+    /// Gravity g [m/s²].
+    pub g: f64,
+    /// Smith correction factor option.
+    pub smith_factor: SmithFactor,
+    /// Named points.
+    pub points: Vec<Point>,
+}
+
+/// Largest Froude number the closed-form model accepts (issue: "any speed, 0 to Fn 1.0").
+pub const MAX_FROUDE: f64 = 1.0;
+
+impl Ship {
+    /// Parses and validates a ship file given as TOML text. Errors carry the line and column
+    /// (syntax, unknown or missing keys) or the field, value and allowed range.
+    pub fn from_toml(text: &str) -> Result<Ship> {
+        let file: ShipFile = toml::from_str(text).map_err(|e| Error::Parse(e.to_string()))?;
+        Ship::from_file(&file)
+    }
+
+    /// Validates a parsed ship file and converts it to SI.
+    pub fn from_file(file: &ShipFile) -> Result<Ship> {
+        let s = &file.ship;
+        if s.name.trim().is_empty() {
+            return Err(Error::Missing {
+                field: "ship.name".into(),
+                hint: "give the ship a non-empty name".into(),
+            });
+        }
+        let lpp = require_in("ship.lpp_m", s.lpp_m, 0.0, 500.0, true, "m")?;
+        let breadth = require_in(
+            "ship.breadth_waterline_m",
+            s.breadth_waterline_m,
+            0.0,
+            lpp,
+            true,
+            "m (at most lpp_m)",
+        )?;
+        let draught = require_in(
+            "ship.draught_m",
+            s.draught_m,
+            0.0,
+            breadth,
+            true,
+            "m (at most breadth_waterline_m)",
+        )?;
+        let rho = match s.water_density_kg_m3 {
+            Some(r) => require_in("ship.water_density_kg_m3", r, 990.0, 1050.0, false, "kg/m³")?,
+            None => RHO_SEAWATER,
+        };
+        let box_mass = rho * lpp * breadth * draught;
+        let (block_coefficient, displacement) = match (s.block_coefficient, s.displacement_t) {
+            (Some(cb), None) => {
+                let cb = require_in("ship.block_coefficient", cb, 0.3, 1.0, true, "")?;
+                (cb, cb * box_mass)
+            }
+            (None, Some(d)) => {
+                let d = require_positive("ship.displacement_t", d, "t")? * 1000.0;
+                let cb = d / box_mass;
+                require_in(
+                    "ship.block_coefficient (from displacement_t)",
+                    cb,
+                    0.3,
+                    1.0,
+                    true,
+                    "",
+                )?;
+                (cb, d)
+            }
+            (Some(cb), Some(d)) => {
+                let cb = require_in("ship.block_coefficient", cb, 0.3, 1.0, true, "")?;
+                let d = require_positive("ship.displacement_t", d, "t")? * 1000.0;
+                let cb_d = d / box_mass;
+                if ((cb_d - cb) / cb).abs() > 0.01 {
+                    return Err(Error::Inconsistent(format!(
+                        "ship.block_coefficient = {cb} and ship.displacement_t = {} give C_B = {cb_d:.4}; \
+                         they must agree within 1 % (ρ = {rho} kg/m³)",
+                        d / 1000.0
+                    )));
+                }
+                (cb, d)
+            }
+            (None, None) => {
+                return Err(Error::Missing {
+                    field: "ship.block_coefficient".into(),
+                    hint: "give block_coefficient or displacement_t (or both)".into(),
+                })
+            }
+        };
+        let waterplane_coefficient = require_in(
+            "ship.waterplane_coefficient",
+            s.waterplane_coefficient,
+            0.3,
+            1.0,
+            true,
+            "",
+        )?;
+        let kg = require_positive("ship.kg_m", s.kg_m, "m")?;
+        let gm_t = require_positive("ship.gm_t_m", s.gm_t_m, "m")?;
+        let radius_gyration_pitch = require_in(
+            "ship.radius_gyration_pitch_m",
+            s.radius_gyration_pitch_m,
+            0.0,
+            lpp,
+            true,
+            "m (at most lpp_m)",
+        )?;
+        let radius_gyration_roll = require_in(
+            "ship.radius_gyration_roll_m",
+            s.radius_gyration_roll_m,
+            0.0,
+            breadth,
+            true,
+            "m (at most breadth_waterline_m)",
+        )?;
+        let g = GRAVITY;
+        let vmax = MAX_FROUDE * (g * lpp).sqrt() / crate::units::KNOT;
+        let speed = |field: &str, v: Option<f64>| -> Result<Option<f64>> {
+            v.map(|kn| {
+                require_in(
+                    field,
+                    kn,
+                    0.0,
+                    vmax,
+                    false,
+                    &format!("kn (Fn ≤ {MAX_FROUDE})"),
+                )
+                .map(knots_to_ms)
+            })
+            .transpose()
+        };
+        let service_speed = speed("ship.service_speed_kn", s.service_speed_kn)?;
+        let max_speed = speed("ship.max_speed_kn", s.max_speed_kn)?;
+        let breadth_moulded = s
+            .breadth_moulded_m
+            .map(|b| require_positive("ship.breadth_moulded_m", b, "m"))
+            .transpose()?;
+        let depth = s
+            .depth_m
+            .map(|d| {
+                require_in(
+                    "ship.depth_m",
+                    d,
+                    draught,
+                    lpp,
+                    true,
+                    "m (more than draught_m)",
+                )
+            })
+            .transpose()?;
+        let lcg = s
+            .lcg_m
+            .map(|x| {
+                require_in(
+                    "ship.lcg_m",
+                    x,
+                    -lpp / 2.0,
+                    lpp / 2.0,
+                    false,
+                    "m from amidships",
+                )
+            })
+            .transpose()?;
+
+        // Eq. (1.5): A = 2 sin(B/(4T)) e^{-1/2} at the undamped resonance ϖ² = g/(2T), with
+        // B = C_B·B₀. A vanishes, and η (1.13) diverges, when B/T = 4πn.
+        let bt = block_coefficient * breadth / draught;
+        let n = (bt / (4.0 * std::f64::consts::PI)).round();
+        if n >= 1.0 && (bt - 4.0 * std::f64::consts::PI * n).abs() < 0.05 * bt {
+            return Err(Error::Inconsistent(format!(
+                "C_B·B₀/T = {bt:.3} is within 5 % of 4π·{n}: the closed-form heave damping (1.5) vanishes at \
+                 resonance and the response would be unbounded"
+            )));
+        }
+
+        let mut points: Vec<Point> = Vec::with_capacity(file.point.len());
+        for (i, p) in file.point.iter().enumerate() {
+            let f = |key: &str| format!("point[{i}].{key}");
+            if p.name.trim().is_empty() {
+                return Err(Error::Missing {
+                    field: f("name"),
+                    hint: "give each point a non-empty name".into(),
+                });
+            }
+            if points.iter().any(|q| q.name == p.name) {
+                return Err(Error::Inconsistent(format!(
+                    "point name `{}` is used twice",
+                    p.name
+                )));
+            }
+            let x = require_in(
+                &f("x_m"),
+                p.x_m,
+                -lpp / 2.0,
+                lpp / 2.0,
+                false,
+                "m from amidships (within the hull length)",
+            )?;
+            let y = require_in(
+                &f("y_m"),
+                p.y_m,
+                -breadth,
+                breadth,
+                false,
+                "m from the centreline",
+            )?;
+            let z = require_in(
+                &f("z_m"),
+                p.z_m,
+                -draught,
+                lpp,
+                false,
+                "m above the waterline",
+            )?;
+            let freeboard = p
+                .freeboard_m
+                .map(|v| require_positive(&f("freeboard_m"), v, "m"))
+                .transpose()?;
+            let local_draught = p
+                .local_draught_m
+                .map(|v| {
+                    require_in(
+                        &f("local_draught_m"),
+                        v,
+                        0.0,
+                        draught * 4.0,
+                        false,
+                        "m (0 to 4·draught_m)",
+                    )
+                })
+                .transpose()?;
+            points.push(Point {
+                name: p.name.clone(),
+                x,
+                y,
+                z,
+                freeboard,
+                local_draught,
+            });
+        }
+
+        Ok(Ship {
+            name: s.name.clone(),
+            lpp,
+            breadth,
+            draught,
+            block_coefficient,
+            displacement,
+            waterplane_coefficient,
+            kg,
+            gm_t,
+            radius_gyration_pitch,
+            radius_gyration_roll,
+            service_speed,
+            max_speed,
+            breadth_moulded,
+            depth,
+            lcg,
+            rho,
+            g,
+            smith_factor: file.model.smith_factor.unwrap_or_default(),
+            points,
+        })
+    }
+
+    /// Displaced volume ∇ = Δ/ρ [m³].
+    pub fn volume(&self) -> f64 {
+        self.displacement / self.rho
+    }
+
+    /// Breadth-to-draught ratio B₀/T [-].
+    pub fn breadth_draught_ratio(&self) -> f64 {
+        self.breadth / self.draught
+    }
+
+    /// Froude number at speed V [m/s].
+    pub fn froude(&self, speed: f64) -> f64 {
+        froude_number(speed, self.lpp, self.g)
+    }
+
+    /// Checks a speed [m/s] against 0 ≤ Fn ≤ [`MAX_FROUDE`]; `field` names the input.
+    pub fn check_speed(&self, field: &str, speed: f64) -> Result<f64> {
+        let vmax = MAX_FROUDE * (self.g * self.lpp).sqrt();
+        require_in(
+            field,
+            speed,
+            0.0,
+            vmax,
+            false,
+            &format!("m/s (0 ≤ Fn ≤ {MAX_FROUDE})"),
+        )
+    }
+
+    /// Index of the point called `name`.
+    pub fn point_index(&self, name: &str) -> Result<usize> {
+        self.points
+            .iter()
+            .position(|p| p.name == name)
+            .ok_or_else(|| Error::UnknownPoint {
+                name: name.to_string(),
+                available: if self.points.is_empty() {
+                    "no points".to_string()
+                } else {
+                    self.points
+                        .iter()
+                        .map(|p| p.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                },
+            })
+    }
+}
+
+/// The built-in default ship: the report's SuperSeaCat 3 (`ships/ssc3.toml`, embedded).
+pub const SSC3_TOML: &str = include_str!("../../../ships/ssc3.toml");
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn with(key: &str, value: &str) -> String {
+        // Replace one `key = …` line of the built-in ship.
+        SSC3_TOML
+            .lines()
+            .map(|l| {
+                if l.trim_start().starts_with(&format!("{key} ")) {
+                    format!("{key} = {value}")
+                } else {
+                    l.to_string()
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+
+    #[test]
+    fn builtin_ship_is_valid_and_matches_the_report() {
+        let s = Ship::from_toml(SSC3_TOML).unwrap();
+        // Model-test table: Δ = 1239.4 t with L 88, B_WL 14.2, T 2.6 → C_B = 1239.4e3/(1025·88·14.2·2.6).
+        // Both are given in the file; they must agree (here within 0.1 %).
+        let cb = 1239.4e3 / (1025.0 * 88.0 * 14.2 * 2.6);
+        assert!(
+            (s.block_coefficient / cb - 1.0).abs() < 1e-3,
+            "{} vs {cb}",
+            s.block_coefficient
+        );
+        assert!((s.displacement - 1239.4e3).abs() < 1.0);
+        assert!(s.point_index("FP").is_ok());
+    }
+
+    #[test]
+    fn bad_values_name_the_field() {
+        for (key, value, needle) in [
+            ("lpp_m", "-88.0", "ship.lpp_m = -88"),
+            ("lpp_m", "0.0", "ship.lpp_m = 0"),
+            ("draught_m", "nan", "ship.draught_m = NaN"),
+            ("gm_t_m", "-1.0", "ship.gm_t_m"),
+            (
+                "waterplane_coefficient",
+                "1.2",
+                "ship.waterplane_coefficient = 1.2",
+            ),
+        ] {
+            let e = Ship::from_toml(&with(key, value)).unwrap_err().to_string();
+            assert!(e.contains(needle) && e.contains("allowed"), "{key}: {e}");
+        }
+    }
+
+    #[test]
+    fn block_coefficient_outside_0_3_to_1_is_rejected() {
+        let text = with("displacement_t", "1239.4")
+            .replace("block_coefficient = 0.372", "block_coefficient = 0.25");
+        let e = Ship::from_toml(&text).unwrap_err().to_string();
+        assert!(
+            e.contains("ship.block_coefficient = 0.25") && e.contains("(0.3, 1]"),
+            "{e}"
+        );
+        let text = SSC3_TOML.replace("block_coefficient = 0.372", "block_coefficient = 1.01");
+        assert!(Ship::from_toml(&text).is_err());
+    }
+
+    #[test]
+    fn displacement_and_block_coefficient_must_agree() {
+        let text = SSC3_TOML.replace("block_coefficient = 0.372", "block_coefficient = 0.40");
+        let e = Ship::from_toml(&text).unwrap_err().to_string();
+        assert!(e.contains("within 1 %"), "{e}");
+    }
+
+    #[test]
+    fn unknown_keys_and_syntax_errors_report_line_and_column() {
+        let text = SSC3_TOML.replace("lpp_m = 88.0", "lpp_m = 88.0\nlength_m = 88.0");
+        let e = Ship::from_toml(&text).unwrap_err().to_string();
+        assert!(
+            e.contains("unknown field `length_m`") && e.contains("line"),
+            "{e}"
+        );
+        let e = Ship::from_toml("[ship]\nname = \"x\"\nlpp_m = = 3\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("line 3"), "{e}");
+    }
+
+    #[test]
+    fn missing_keys_are_named() {
+        let text: String = SSC3_TOML
+            .lines()
+            .filter(|l| !l.starts_with("kg_m"))
+            .collect::<Vec<_>>()
+            .join("\n");
+        let e = Ship::from_toml(&text).unwrap_err().to_string();
+        assert!(e.contains("missing field `kg_m`"), "{e}");
+        let text: String = SSC3_TOML
+            .lines()
+            .filter(|l| !l.starts_with("block_coefficient") && !l.starts_with("displacement_t"))
+            .collect::<Vec<_>>()
+            .join("\n");
+        let e = Ship::from_toml(&text).unwrap_err().to_string();
+        assert!(e.contains("block_coefficient or displacement_t"), "{e}");
+    }
+
+    #[test]
+    fn a_point_outside_the_hull_length_is_rejected() {
+        let text = SSC3_TOML.replacen("x_m = 44.0", "x_m = 50.0", 1);
+        let e = Ship::from_toml(&text).unwrap_err().to_string();
+        assert!(e.contains(".x_m = 50") && e.contains("[-44, 44]"), "{e}");
+    }
+
+    #[test]
+    fn unknown_point_lists_the_available_ones() {
+        let s = Ship::from_toml(SSC3_TOML).unwrap();
+        let e = s.point_index("wheelhouse").unwrap_err().to_string();
+        assert!(e.contains("`wheelhouse`") && e.contains("FP"), "{e}");
+    }
+
+    #[test]
+    fn speed_beyond_froude_one_is_rejected() {
+        let s = Ship::from_toml(SSC3_TOML).unwrap();
+        assert!(s.check_speed("--speed-kn", 29.0).is_ok());
+        assert!(s.check_speed("--speed-kn", 29.5).is_err());
+        assert!(s.check_speed("--speed-kn", -1.0).is_err());
+    }
+}
