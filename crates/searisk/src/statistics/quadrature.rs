@@ -1,0 +1,98 @@
+//! Frequency grids with quadrature weights.
+
+use crate::error::{Error, Result};
+use crate::waves::spectrum::check_omega_range;
+
+/// Default integration range [rad/s] (issue 2: `--omega-range` default 0.05:4.0).
+pub const DEFAULT_OMEGA_RANGE: (f64, f64) = (0.05, 4.0);
+
+/// Default number of Simpson intervals over the range: converged to 1e-4 relative on the seed
+/// ships (tested by refining the grid four times).
+pub const DEFAULT_INTERVALS: usize = 800;
+
+/// Wave frequencies ω_i [rad/s] with quadrature weights W_i, so that ∫f dω ≈ Σ W_i f(ω_i).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrequencyGrid {
+    omega: Vec<f64>,
+    weight: Vec<f64>,
+}
+
+impl FrequencyGrid {
+    /// Composite Simpson rule on `lo..=hi` [rad/s] with `intervals` (even, ≥ 2) equal intervals.
+    pub fn simpson(lo: f64, hi: f64, intervals: usize) -> Result<Self> {
+        let (lo, hi) = check_omega_range(lo, hi)?;
+        if intervals < 2 || intervals % 2 != 0 {
+            return Err(Error::OutOfRange {
+                field: "number of integration intervals".into(),
+                value: intervals.to_string(),
+                allowed: "an even integer ≥ 2".into(),
+            });
+        }
+        let h = (hi - lo) / intervals as f64;
+        let omega = (0..=intervals).map(|i| lo + i as f64 * h).collect();
+        let weight = (0..=intervals)
+            .map(|i| {
+                let c = if i == 0 || i == intervals {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                c * h / 3.0
+            })
+            .collect();
+        Ok(FrequencyGrid { omega, weight })
+    }
+
+    /// The default grid: [`DEFAULT_OMEGA_RANGE`] with [`DEFAULT_INTERVALS`].
+    pub fn default_grid() -> Self {
+        // invariant: the default range and interval count are valid constants.
+        Self::simpson(
+            DEFAULT_OMEGA_RANGE.0,
+            DEFAULT_OMEGA_RANGE.1,
+            DEFAULT_INTERVALS,
+        )
+        .expect("valid default grid")
+    }
+
+    /// The frequencies [rad/s].
+    pub fn omega(&self) -> &[f64] {
+        &self.omega
+    }
+
+    /// The quadrature weights [rad/s].
+    pub fn weight(&self) -> &[f64] {
+        &self.weight
+    }
+
+    /// Lower and upper limits [rad/s].
+    pub fn range(&self) -> (f64, f64) {
+        (self.omega[0], self.omega[self.omega.len() - 1])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn simpson_is_exact_for_cubics() {
+        let g = FrequencyGrid::simpson(0.5, 2.5, 4).unwrap();
+        let integral: f64 = g
+            .omega()
+            .iter()
+            .zip(g.weight())
+            .map(|(w, c)| c * (w * w * w - 2.0 * w + 1.0))
+            .sum();
+        // ∫ (ω³ − 2ω + 1) dω from 0.5 to 2.5 = [ω⁴/4 − ω² + ω] = (9.765625 − 6.25 + 2.5) − (0.015625 − 0.25 + 0.5)
+        assert!((integral - 5.75).abs() < 1e-12, "{integral}");
+    }
+
+    #[test]
+    fn odd_intervals_and_bad_ranges_are_rejected() {
+        assert!(FrequencyGrid::simpson(0.05, 4.0, 7).is_err());
+        assert!(FrequencyGrid::simpson(4.0, 0.05, 8).is_err());
+        assert!(FrequencyGrid::simpson(f64::NAN, 4.0, 8).is_err());
+    }
+}

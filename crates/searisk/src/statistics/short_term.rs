@@ -1,0 +1,442 @@
+//! Response spectra and encounter-frequency moments in a long- or short-crested sea.
+//!
+//! (6.1) s_R² = ∫ Φ_R²(ω) S(ω) dω over the absolute frequency ω (no Jacobian, so nothing is
+//! singular where dϖ/dω = 0 in following seas). Periods and crossing rates use
+//! m_n = ∫ |ϖ|ⁿ Φ_R² S dω. Short-crested (6.7, 6.8): the heading β becomes ν − μ and the
+//! moments are summed over the discrete spreading directions with their weights.
+
+use std::collections::HashMap;
+
+use crate::error::Result;
+use crate::seakeeping::{ResponseId, ResponseModel};
+use crate::ship::Ship;
+use crate::waves::{Spectrum, Spreading};
+
+use super::quadrature::FrequencyGrid;
+
+/// Number of spreading directions used for short-crested seas (issue 2 §8).
+pub const DEFAULT_DIRECTIONS: usize = 24;
+
+/// Encounter-frequency spectral moments of one response [unit², unit²/s², unit²/s⁴].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Moments {
+    /// m₀ = variance.
+    pub m0: f64,
+    /// m₂ = ∫ϖ²Φ²S dω: the variance of the response's rate.
+    pub m2: f64,
+    /// m₄ = ∫ϖ⁴Φ²S dω.
+    pub m4: f64,
+}
+
+impl Moments {
+    /// Standard deviation s_R = √m₀ (6.1).
+    pub fn std(&self) -> f64 {
+        self.m0.sqrt()
+    }
+
+    /// Zero up-crossing period 2π√(m₀/m₂) [s]; `None` if m₀ or m₂ is zero.
+    pub fn zero_crossing_period(&self) -> Option<f64> {
+        (self.m0 > 0.0 && self.m2 > 0.0)
+            .then(|| 2.0 * std::f64::consts::PI * (self.m0 / self.m2).sqrt())
+    }
+
+    /// Spectral bandwidth ε = √(1 − m₂²/(m₀m₄)); `None` if m₀ or m₄ is zero.
+    pub fn bandwidth(&self) -> Option<f64> {
+        (self.m0 > 0.0 && self.m4 > 0.0).then(|| {
+            (1.0 - self.m2 * self.m2 / (self.m0 * self.m4))
+                .max(0.0)
+                .sqrt()
+        })
+    }
+
+    fn add_scaled(&mut self, other: &Moments, w: f64) {
+        self.m0 += w * other.m0;
+        self.m2 += w * other.m2;
+        self.m4 += w * other.m4;
+    }
+}
+
+/// A stationary sea state: a frequency spectrum and, for short-crested seas, a spreading.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeaState {
+    /// The frequency spectrum.
+    pub spectrum: Spectrum,
+    /// cosⁿ spreading; `None` for long-crested seas.
+    pub spreading: Option<Spreading>,
+    /// Number of discrete spreading directions.
+    pub directions: usize,
+}
+
+impl SeaState {
+    /// A long-crested sea.
+    pub fn long_crested(spectrum: Spectrum) -> Self {
+        SeaState {
+            spectrum,
+            spreading: None,
+            directions: 1,
+        }
+    }
+
+    /// A short-crested sea with [`DEFAULT_DIRECTIONS`] directions.
+    pub fn short_crested(spectrum: Spectrum, spreading: Spreading) -> Self {
+        SeaState {
+            spectrum,
+            spreading: Some(spreading),
+            directions: DEFAULT_DIRECTIONS,
+        }
+    }
+
+    /// Directions μ [rad] from the main direction and their weights (sum 1).
+    pub fn direction_weights(&self) -> Vec<(f64, f64)> {
+        match self.spreading {
+            None => vec![(0.0, 1.0)],
+            Some(s) => s.discretize(self.directions),
+        }
+    }
+}
+
+/// Moments of a set of responses of one ship in one sea state, computed on one frequency grid.
+///
+/// The spectrum is evaluated once on the grid; each (speed, direction) pass evaluates the
+/// transfer functions once per frequency and accumulates every response without allocating.
+#[derive(Debug, Clone)]
+pub struct ShortTerm {
+    model: ResponseModel,
+    grid: FrequencyGrid,
+    /// S(ω_i)·W_i [m²].
+    spectral_weight: Vec<f64>,
+    responses: Vec<ResponseId>,
+    xs: Vec<f64>,
+    directions: Vec<(f64, f64)>,
+}
+
+/// Folds a relative heading [rad] onto [0, π]: vertical responses depend on cos β only.
+fn fold(beta: f64) -> f64 {
+    let b = beta.rem_euclid(2.0 * std::f64::consts::PI);
+    if b > std::f64::consts::PI {
+        2.0 * std::f64::consts::PI - b
+    } else {
+        b
+    }
+}
+
+impl ShortTerm {
+    /// Prepares the computation. `responses` name points by index into `ship.points`.
+    pub fn new(
+        ship: &Ship,
+        sea: &SeaState,
+        grid: FrequencyGrid,
+        responses: Vec<ResponseId>,
+    ) -> Result<Self> {
+        let spectral_weight = grid
+            .omega()
+            .iter()
+            .zip(grid.weight())
+            .map(|(&w, &c)| c * sea.spectrum.density(w))
+            .collect();
+        let xs = responses
+            .iter()
+            .map(|r| r.point.map_or(0.0, |i| ship.points[i].x))
+            .collect();
+        Ok(ShortTerm {
+            model: ResponseModel::new(ship),
+            grid,
+            spectral_weight,
+            responses,
+            xs,
+            directions: sea.direction_weights(),
+        })
+    }
+
+    /// The responses, in the order of the moments returned.
+    pub fn responses(&self) -> &[ResponseId] {
+        &self.responses
+    }
+
+    /// The frequency grid.
+    pub fn grid(&self) -> &FrequencyGrid {
+        &self.grid
+    }
+
+    /// Long-crested moments at speed V [m/s] and relative heading β [rad], written to `out`
+    /// (one per response; `out` is zeroed first). Allocation-free.
+    pub fn long_crested_into(&self, speed: f64, beta: f64, out: &mut [Moments]) {
+        out.iter_mut().for_each(|m| *m = Moments::default());
+        for (&omega, &sw) in self.grid.omega().iter().zip(&self.spectral_weight) {
+            if sw == 0.0 {
+                continue;
+            }
+            let fr = self.model.evaluate(omega, speed, beta);
+            let we2 = fr.kin.omega_e * fr.kin.omega_e;
+            for ((r, &x), m) in self.responses.iter().zip(&self.xs).zip(out.iter_mut()) {
+                let p = fr.value(r.quantity, x).norm_sqr() * sw;
+                m.m0 += p;
+                m.m2 += p * we2;
+                m.m4 += p * we2 * we2;
+            }
+        }
+    }
+
+    /// Moments at speed V [m/s] with the ship at ν [rad] to the main wave direction, summed over
+    /// the sea state's spreading directions (β = ν − μ).
+    pub fn moments(&self, speed: f64, nu: f64) -> Vec<Moments> {
+        let mut total = vec![Moments::default(); self.responses.len()];
+        let mut one = total.clone();
+        for &(mu, w) in &self.directions {
+            self.long_crested_into(speed, nu - mu, &mut one);
+            for (t, o) in total.iter_mut().zip(&one) {
+                t.add_scaled(o, w);
+            }
+        }
+        total
+    }
+
+    /// Moments over a grid of speeds × headings: `result[i][j]` for `speeds[i]`, `headings[j]`.
+    ///
+    /// Responses depend on the relative direction only through cos β, so each distinct folded
+    /// direction ν − μ is computed once per speed and the spreading weights combine them
+    /// (exactly the sum [`ShortTerm::moments`] computes). `progress` is called once per
+    /// direction computed.
+    pub fn moments_grid(
+        &self,
+        speeds: &[f64],
+        headings: &[f64],
+        mut progress: impl FnMut(usize, usize),
+    ) -> Vec<Vec<Vec<Moments>>> {
+        let key = |b: f64| (fold(b) * 1e9).round() as i64;
+        let mut unique: Vec<f64> = Vec::new();
+        let mut index: HashMap<i64, usize> = HashMap::new();
+        for &nu in headings {
+            for &(mu, _) in &self.directions {
+                let b = fold(nu - mu);
+                index.entry(key(b)).or_insert_with(|| {
+                    unique.push(b);
+                    unique.len() - 1
+                });
+            }
+        }
+        let total = speeds.len() * unique.len();
+        let mut done = 0;
+        speeds
+            .iter()
+            .map(|&v| {
+                let per_dir: Vec<Vec<Moments>> = unique
+                    .iter()
+                    .map(|&b| {
+                        let mut m = vec![Moments::default(); self.responses.len()];
+                        self.long_crested_into(v, b, &mut m);
+                        done += 1;
+                        progress(done, total);
+                        m
+                    })
+                    .collect();
+                headings
+                    .iter()
+                    .map(|&nu| {
+                        let mut sum = vec![Moments::default(); self.responses.len()];
+                        for &(mu, w) in &self.directions {
+                            let d = &per_dir[index[&key(nu - mu)]];
+                            for (s, m) in sum.iter_mut().zip(d) {
+                                s.add_scaled(m, w);
+                            }
+                        }
+                        sum
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::seakeeping::Quantity;
+    use crate::ship::SSC3_TOML;
+    use crate::statistics::quadrature::{DEFAULT_INTERVALS, DEFAULT_OMEGA_RANGE};
+    use crate::waves::spectrum::Period;
+    use std::f64::consts::PI;
+
+    fn all_responses(ship: &Ship) -> Vec<ResponseId> {
+        let mut v = vec![];
+        for q in Quantity::ALL {
+            if q.at_point() {
+                for i in 0..ship.points.len() {
+                    v.push(ResponseId {
+                        quantity: q,
+                        point: Some(i),
+                    });
+                }
+            } else {
+                v.push(ResponseId {
+                    quantity: q,
+                    point: None,
+                });
+            }
+        }
+        v
+    }
+
+    #[test]
+    fn quadrature_is_converged_to_1e_4() {
+        // Refine the default grid four times; every moment of every response must agree within
+        // 1e-4 relative (issue 2 §4), at the speeds and headings of the default assessment.
+        let ship = Ship::from_toml(SSC3_TOML).unwrap();
+        let (lo, hi) = DEFAULT_OMEGA_RANGE;
+        for gamma in [1.0, 3.3, 6.0] {
+            let sea =
+                SeaState::long_crested(Spectrum::jonswap(2.5, Period::Peak(8.0), gamma).unwrap());
+            let r = all_responses(&ship);
+            let coarse = ShortTerm::new(
+                &ship,
+                &sea,
+                FrequencyGrid::simpson(lo, hi, DEFAULT_INTERVALS).unwrap(),
+                r.clone(),
+            )
+            .unwrap();
+            let fine = ShortTerm::new(
+                &ship,
+                &sea,
+                FrequencyGrid::simpson(lo, hi, 4 * DEFAULT_INTERVALS).unwrap(),
+                r,
+            )
+            .unwrap();
+            for kn in [5.0, 20.0, 40.0] {
+                for b in [0.0, 45.0, 90.0, 135.0, 180.0] {
+                    let v = kn * crate::units::KNOT;
+                    let a = coarse.moments(v, f64::to_radians(b));
+                    let c = fine.moments(v, f64::to_radians(b));
+                    for ((x, y), id) in a.iter().zip(&c).zip(coarse.responses()) {
+                        for (p, q) in [(x.m0, y.m0), (x.m2, y.m2), (x.m4, y.m4)] {
+                            if q > 1e-20 {
+                                assert!(
+                                    (p / q - 1.0).abs() < 1e-4,
+                                    "γ {gamma} {kn} kn β {b} {id:?}: {p} vs {q}"
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn unit_transfer_function_returns_the_wave_variance() {
+        // Heave → 1 for long waves; as a check of the integration itself use a ship at rest in
+        // very long waves: Hs²/16 on the grid's range (compare with the spectrum integrated alone).
+        let ship = Ship::from_toml(SSC3_TOML).unwrap();
+        let sea =
+            SeaState::long_crested(Spectrum::pierson_moskowitz(2.0, Period::Peak(40.0)).unwrap());
+        let grid = FrequencyGrid::simpson(0.05, 0.3, 400).unwrap();
+        let st = ShortTerm::new(
+            &ship,
+            &sea,
+            grid.clone(),
+            vec![ResponseId {
+                quantity: Quantity::Heave,
+                point: None,
+            }],
+        )
+        .unwrap();
+        let m = st.moments(0.0, PI);
+        let wave: f64 = grid
+            .omega()
+            .iter()
+            .zip(grid.weight())
+            .map(|(&w, &c)| c * sea.spectrum.density(w))
+            .sum();
+        // Heave RAO ≥ 0.97 over 0.05–0.3 rad/s for this 88 m ship, so the variance is within 6 %.
+        assert!(
+            m[0].m0 < 1.0 * wave * 1.001 && m[0].m0 > 0.94 * wave,
+            "{} vs {wave}",
+            m[0].m0
+        );
+    }
+
+    #[test]
+    fn grid_of_headings_equals_direct_sums() {
+        let ship = Ship::from_toml(SSC3_TOML).unwrap();
+        let sea = SeaState::short_crested(
+            Spectrum::jonswap(2.5, Period::Peak(8.0), 3.3).unwrap(),
+            Spreading::cos_n(2).unwrap(),
+        );
+        let st = ShortTerm::new(
+            &ship,
+            &sea,
+            FrequencyGrid::simpson(0.05, 4.0, 200).unwrap(),
+            all_responses(&ship),
+        )
+        .unwrap();
+        let speeds = [2.0, 15.0];
+        let headings: Vec<f64> = (0..=12).map(|i| f64::to_radians(15.0 * i as f64)).collect();
+        let grid = st.moments_grid(&speeds, &headings, |_, _| {});
+        for (i, &v) in speeds.iter().enumerate() {
+            for (j, &nu) in headings.iter().enumerate() {
+                let direct = st.moments(v, nu);
+                for (a, b) in grid[i][j].iter().zip(&direct) {
+                    assert!((a.m0 - b.m0).abs() <= 1e-12 * b.m0.max(1e-300) + 1e-300);
+                    assert!((a.m2 - b.m2).abs() <= 1e-12 * b.m2.max(1e-300) + 1e-300);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn spreading_smooths_but_keeps_head_sea_heave_of_same_order() {
+        // Short-crested beam-sea pitch is non-zero (components off the beam), long-crested is zero.
+        let ship = Ship::from_toml(SSC3_TOML).unwrap();
+        let spec = Spectrum::jonswap(2.5, Period::Peak(8.0), 3.3).unwrap();
+        let r = vec![ResponseId {
+            quantity: Quantity::Pitch,
+            point: None,
+        }];
+        let grid = FrequencyGrid::default_grid();
+        let lc = ShortTerm::new(
+            &ship,
+            &SeaState::long_crested(spec),
+            grid.clone(),
+            r.clone(),
+        )
+        .unwrap();
+        let sc = ShortTerm::new(
+            &ship,
+            &SeaState::short_crested(spec, Spreading::cos_n(2).unwrap()),
+            grid,
+            r,
+        )
+        .unwrap();
+        assert_eq!(lc.moments(10.0, PI / 2.0)[0].m0, 0.0);
+        assert!(sc.moments(10.0, PI / 2.0)[0].m0 > 0.0);
+        // And as n grows the short-crested result tends to the long-crested one.
+        let spec_n = |n| SeaState::short_crested(spec, Spreading::cos_n(n).unwrap());
+        let hd = |sea: &SeaState| {
+            ShortTerm::new(
+                &ship,
+                sea,
+                FrequencyGrid::default_grid(),
+                vec![ResponseId {
+                    quantity: Quantity::Pitch,
+                    point: None,
+                }],
+            )
+            .unwrap()
+            .moments(10.0, PI)[0]
+                .m0
+        };
+        let l = hd(&SeaState::long_crested(spec));
+        assert!((hd(&spec_n(100)) / l - 1.0).abs() < (hd(&spec_n(2)) / l - 1.0).abs());
+    }
+
+    #[test]
+    fn fold_maps_onto_zero_to_pi() {
+        for (b, f) in [
+            (0.1, 0.1),
+            (-0.1, 0.1),
+            (PI + 0.2, PI - 0.2),
+            (2.0 * PI + 0.3, 0.3),
+        ] {
+            assert!((fold(b) - f).abs() < 1e-12);
+        }
+    }
+}
