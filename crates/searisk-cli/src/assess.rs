@@ -1,0 +1,388 @@
+//! `searisk assess`: the main job. A ship over speeds × headings in a short-crested sea, with a
+//! readable summary, CSV files and SVG plots.
+
+use std::path::PathBuf;
+
+use anyhow::{ensure, Context, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use searisk::seakeeping::{Quantity, ResponseModel};
+use searisk::statistics::quadrature::DEFAULT_INTERVALS;
+use searisk::statistics::summary::RowKind;
+use searisk::statistics::{summarize, FrequencyGrid, SeaState, ShortTerm, StatRow};
+use searisk::waves::spectrum::Period;
+use searisk::waves::{Spectrum, Spreading};
+use searisk::Ship;
+
+use crate::commands::{
+    is, point_name, push_stat_rows, sea_header, standard_responses, STATS_COLUMNS,
+};
+use crate::inputs::{self, OmegaRange};
+use crate::output::{format_num, header, write_atomic, Cell, Table};
+use crate::plot::{self, Panel, Series};
+
+/// Arguments of `searisk assess`.
+#[derive(Args, Debug)]
+pub struct AssessArgs {
+    /// Ship file (TOML). Default: the built-in SuperSeaCat 3 (ships/ssc3.toml, embedded).
+    #[arg(long, value_name = "FILE")]
+    pub ship: Option<PathBuf>,
+    /// Output folder for CSV files and SVG plots.
+    #[arg(long, value_name = "DIR", default_value = "searisk-out")]
+    pub out: PathBuf,
+    /// Speeds [kn], comma separated.
+    #[arg(long, value_name = "V,...", value_delimiter = ',', default_values_t = [5.0, 20.0, 30.0, 40.0])]
+    pub speeds_kn: Vec<f64>,
+    /// Heading step [deg] from 0 (following seas) to 180 (head seas).
+    #[arg(long, value_name = "DEG", default_value_t = 15.0)]
+    pub heading_step_deg: f64,
+    /// Significant wave height H_s [m].
+    #[arg(long, value_name = "H", default_value_t = 2.5)]
+    pub hs: f64,
+    /// Peak period T_p [s] (DNV-RP-C205 JONSWAP).
+    #[arg(long, value_name = "T", default_value_t = 8.0)]
+    pub tp: f64,
+    /// Peak enhancement factor γ, 1 to 6.
+    #[arg(long, value_name = "G", default_value_t = 3.3)]
+    pub gamma: f64,
+    /// cosⁿ spreading exponent (even, 2–100).
+    #[arg(long, value_name = "N", default_value_t = 2)]
+    pub spreading_n: i64,
+    /// Exposure time for extremes and counts [h].
+    #[arg(long, value_name = "H", default_value_t = 1.0)]
+    pub hours: f64,
+    /// Integration range of the wave frequency A:B [rad/s].
+    #[arg(long, value_name = "A:B", default_value = "0.05:4.0")]
+    pub omega_range: OmegaRange,
+}
+
+/// The validated configuration of an assessment.
+pub struct Assessment {
+    /// The ship.
+    pub ship: Ship,
+    /// Speeds [m/s].
+    pub speeds: Vec<f64>,
+    /// Speeds as given [kn].
+    pub speeds_kn: Vec<f64>,
+    /// Headings [deg].
+    pub headings_deg: Vec<f64>,
+    /// The sea state.
+    pub sea: SeaState,
+    /// Integration grid.
+    pub grid: FrequencyGrid,
+    /// Exposure [s].
+    pub exposure: f64,
+}
+
+impl Assessment {
+    /// Resolves arguments once into a configuration the rest trusts.
+    pub fn from_args(a: &AssessArgs) -> Result<Self> {
+        let ship = match &a.ship {
+            Some(p) => inputs::load_ship(p)?,
+            // invariant: the embedded ship file is tested valid (ship::tests).
+            None => Ship::from_toml(searisk::ship::SSC3_TOML).expect("built-in ship is valid"),
+        };
+        ensure!(
+            !a.speeds_kn.is_empty(),
+            "--speeds-kn: give at least one speed"
+        );
+        let speeds = a
+            .speeds_kn
+            .iter()
+            .map(|&kn| inputs::speed(&ship, kn))
+            .collect::<Result<Vec<_>>>()?;
+        let step = searisk::error::require_in(
+            "--heading-step-deg",
+            a.heading_step_deg,
+            0.0,
+            180.0,
+            true,
+            "deg",
+        )?;
+        let n = (180.0 / step + 1e-9).floor() as usize;
+        let headings_deg: Vec<f64> = (0..=n).map(|i| i as f64 * step).collect();
+        let spectrum = Spectrum::jonswap(a.hs, Period::Peak(a.tp), a.gamma)?;
+        let sea = SeaState::short_crested(
+            spectrum,
+            Spreading::cos_n(a.spreading_n).context("--spreading-n")?,
+        );
+        let grid = FrequencyGrid::simpson(a.omega_range.lo, a.omega_range.hi, DEFAULT_INTERVALS)?;
+        Ok(Assessment {
+            ship,
+            speeds,
+            speeds_kn: a.speeds_kn.clone(),
+            headings_deg,
+            sea,
+            grid,
+            exposure: inputs::exposure(a.hours)?,
+        })
+    }
+
+    /// Runs the statistics: `rows[i][j]` for speed i and heading j.
+    pub fn compute(
+        &self,
+        progress: impl FnMut(usize, usize),
+    ) -> Result<(Vec<Vec<Vec<StatRow>>>, ShortTerm)> {
+        let points: Vec<usize> = (0..self.ship.points.len()).collect();
+        let st = ShortTerm::new(
+            &self.ship,
+            &self.sea,
+            self.grid.clone(),
+            standard_responses(&points),
+        )?;
+        let headings: Vec<f64> = self.headings_deg.iter().map(|d| d.to_radians()).collect();
+        let m = st.moments_grid(&self.speeds, &headings, progress);
+        let rows = m
+            .iter()
+            .map(|per_speed| {
+                per_speed
+                    .iter()
+                    .map(|mm| summarize(&self.ship, st.responses(), mm, self.exposure))
+                    .collect::<searisk::Result<Vec<_>>>()
+            })
+            .collect::<searisk::Result<Vec<_>>>()?;
+        Ok((rows, st))
+    }
+}
+
+/// The point the plots focus on: `FP` if the ship has one, else the most forward point.
+fn focus_point(ship: &Ship) -> Option<usize> {
+    ship.point_index("FP").ok().or_else(|| {
+        (0..ship.points.len()).max_by(|&a, &b| ship.points[a].x.total_cmp(&ship.points[b].x))
+    })
+}
+
+fn value(
+    rows: &[StatRow],
+    kind: RowKind,
+    point: Option<usize>,
+    f: impl Fn(&StatRow) -> Option<f64>,
+) -> Option<f64> {
+    rows.iter().find(|r| is(r, kind, point)).and_then(f)
+}
+
+/// `searisk assess`.
+pub fn run(a: &AssessArgs) -> Result<String> {
+    let cfg = Assessment::from_args(a)?;
+    let ship = &cfg.ship;
+    let bar = ProgressBar::new(0);
+    bar.set_style(
+        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} directions")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    bar.set_message("statistics");
+    let (rows, _) = cfg.compute(|done, total| {
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+    })?;
+    bar.finish_and_clear();
+
+    let mut extra = vec![format!("ship: {}", ship.name)];
+    extra.extend(sea_header(&cfg.sea, &cfg.grid, cfg.exposure / 3600.0));
+
+    // Long table of every statistic.
+    let mut cols = vec!["speed_kn", "heading_deg"];
+    cols.extend(STATS_COLUMNS);
+    let mut long = Table::new(header(&extra), &cols);
+    for (i, per_speed) in rows.iter().enumerate() {
+        for (j, r) in per_speed.iter().enumerate() {
+            push_stat_rows(
+                &mut long,
+                ship,
+                r,
+                &[cfg.speeds_kn[i].into(), cfg.headings_deg[j].into()],
+            )?;
+        }
+    }
+
+    // Summary: the designer's view.
+    let cog = ship.point_index("CoG").ok();
+    let fp = focus_point(ship);
+    let mut scols: Vec<String> = ["speed_kn", "heading_deg", "heave_rms_m", "pitch_rms_deg"]
+        .map(String::from)
+        .to_vec();
+    let acc_points: Vec<usize> = [cog, fp]
+        .into_iter()
+        .flatten()
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
+        .collect();
+    for &p in &acc_points {
+        scols.push(format!("acc_rms_{}_m_s2", ship.points[p].name));
+    }
+    let slam_points: Vec<usize> = (0..ship.points.len())
+        .filter(|&p| ship.points[p].local_draught.is_some())
+        .collect();
+    let green_points: Vec<usize> = (0..ship.points.len())
+        .filter(|&p| ship.points[p].freeboard.is_some())
+        .collect();
+    scols.extend(
+        slam_points
+            .iter()
+            .map(|&p| format!("slams_per_h_{}", ship.points[p].name)),
+    );
+    scols.extend(
+        green_points
+            .iter()
+            .map(|&p| format!("green_per_h_{}", ship.points[p].name)),
+    );
+    scols.push("vbm_mpm_MN_m".into());
+    let scol_refs: Vec<&str> = scols.iter().map(String::as_str).collect();
+    let mut summary = Table::new(header(&extra), &scol_refs);
+    for (i, per_speed) in rows.iter().enumerate() {
+        for (j, r) in per_speed.iter().enumerate() {
+            let q = |qq: Quantity| RowKind::Response(qq);
+            let mut cells: Vec<Cell> = vec![cfg.speeds_kn[i].into(), cfg.headings_deg[j].into()];
+            cells.push(value(r, q(Quantity::Heave), None, |x| x.std).into());
+            cells.push(value(r, q(Quantity::Pitch), None, |x| x.std.map(f64::to_degrees)).into());
+            for &p in &acc_points {
+                cells.push(value(r, q(Quantity::VerticalAcceleration), Some(p), |x| x.std).into());
+            }
+            for &p in &slam_points {
+                cells.push(value(r, RowKind::Slamming, Some(p), |x| x.rate_per_hour).into());
+            }
+            for &p in &green_points {
+                cells.push(value(r, RowKind::GreenWater, Some(p), |x| x.rate_per_hour).into());
+            }
+            cells.push(value(r, q(Quantity::Vbm), None, |x| x.mpm.map(|m| m / 1e6)).into());
+            summary.rows.push(cells);
+        }
+    }
+
+    // Head-sea RAOs at each speed, and the plots.
+    let model = ResponseModel::new(ship);
+    let omegas: Vec<f64> = (0..=160).map(|i| 0.1 + i as f64 * 0.0225).collect();
+    let mut rao = Table::new(
+        header(&[format!("ship: {}; head seas (heading 180 deg)", ship.name)]),
+        &[
+            "speed_kn",
+            "omega_rad_s",
+            "omega_e_rad_s",
+            "quantity",
+            "point",
+            "amplitude",
+            "phase_deg",
+            "unit",
+        ],
+    );
+    let points: Vec<usize> = (0..ship.points.len()).collect();
+    let responses = standard_responses(&points);
+    let mut panel_series: Vec<Vec<Series>> = (0..4).map(|_| vec![]).collect();
+    for (i, &v) in cfg.speeds.iter().enumerate() {
+        let frs: Vec<_> = omegas
+            .iter()
+            .map(|&w| model.evaluate(w, v, std::f64::consts::PI))
+            .collect();
+        for r in &responses {
+            let x = r.point.map_or(0.0, |p| ship.points[p].x);
+            for fr in &frs {
+                let z = fr.value(r.quantity, x);
+                rao.rows.push(vec![
+                    cfg.speeds_kn[i].into(),
+                    fr.kin.omega.into(),
+                    fr.kin.omega_e.into(),
+                    r.quantity.name().into(),
+                    point_name(ship, r.point).into(),
+                    z.norm().into(),
+                    (if z.norm() > 0.0 {
+                        z.arg().to_degrees()
+                    } else {
+                        0.0
+                    })
+                    .into(),
+                    r.quantity.rao_unit().into(),
+                ]);
+            }
+        }
+        let label = format!("{} kn", format_num(cfg.speeds_kn[i]));
+        let xf = fp.map_or(0.0, |p| ship.points[p].x);
+        let curves: [Box<dyn Fn(&searisk::seakeeping::FrequencyResponse) -> f64>; 4] = [
+            Box::new(|fr| fr.vertical.heave.norm()),
+            Box::new(|fr| fr.vertical.pitch.norm().to_degrees()),
+            Box::new(move |fr| fr.at(xf).acceleration.norm()),
+            Box::new(move |fr| fr.at(xf).relative_motion.norm()),
+        ];
+        for (k, c) in curves.iter().enumerate() {
+            panel_series[k].push(Series {
+                label: label.clone(),
+                points: frs.iter().map(|fr| (fr.kin.omega, c(fr))).collect(),
+            });
+        }
+    }
+    let fpn = fp.map_or("amidships".to_string(), |p| ship.points[p].name.clone());
+    let titles = [
+        ("Heave", "heave [m/m]"),
+        ("Pitch", "pitch [deg/m]"),
+        (&*format!("Vertical acceleration at {fpn}"), "[m/s² per m]"),
+        (&*format!("Relative motion at {fpn}"), "[m/m]"),
+    ]
+    .map(|(t, y)| (t.to_string(), y.to_string()));
+    let panels: Vec<Panel> = panel_series
+        .into_iter()
+        .zip(titles)
+        .map(|(series, (title, y_label))| Panel {
+            title,
+            x_label: "wave frequency ω [rad/s]".into(),
+            y_label,
+            series,
+        })
+        .collect();
+    let rao_svg = plot::panels(
+        &format!("{}: head-sea transfer functions", ship.name),
+        &panels,
+        2,
+    )?;
+    let polar_series: Vec<Series> = rows
+        .iter()
+        .enumerate()
+        .map(|(i, per_speed)| Series {
+            label: format!("{} kn", format_num(cfg.speeds_kn[i])),
+            points: per_speed
+                .iter()
+                .zip(&cfg.headings_deg)
+                .map(|(r, &h)| {
+                    (
+                        h,
+                        value(
+                            r,
+                            RowKind::Response(Quantity::VerticalAcceleration),
+                            fp,
+                            |x| x.std,
+                        )
+                        .unwrap_or(0.0),
+                    )
+                })
+                .collect(),
+        })
+        .collect();
+    let polar_svg = plot::polar(
+        &format!(
+            "{}: RMS vertical acceleration at {fpn} (Hs {} m, Tp {} s, cos^{})",
+            ship.name, a.hs, a.tp, a.spreading_n
+        ),
+        "m/s²",
+        &polar_series,
+    )?;
+
+    // Everything computed: now write, each file atomically.
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("creating output folder {}", a.out.display()))?;
+    let files = [
+        ("summary.csv", summary.csv()?),
+        ("stats.csv", long.csv()?),
+        ("rao_head_seas.csv", rao.csv()?),
+        ("rao_head_seas.svg", rao_svg),
+        ("polar_acceleration.svg", polar_svg),
+    ];
+    for (name, text) in &files {
+        write_atomic(&a.out.join(name), text.as_bytes())?;
+    }
+    let mut out = summary.text();
+    out.push_str(&format!(
+        "\nwrote {} files to {}/: {}\n",
+        files.len(),
+        a.out.display(),
+        files.map(|f| f.0).join(", ")
+    ));
+    Ok(out)
+}

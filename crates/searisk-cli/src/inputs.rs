@@ -1,0 +1,175 @@
+//! Turning raw arguments into the library's validated inputs.
+
+use std::path::Path;
+use std::str::FromStr;
+
+use anyhow::{Context, Result};
+use searisk::waves::spectrum::Period;
+use searisk::waves::{Spectrum, Spreading};
+use searisk::Ship;
+
+use crate::{PeriodArgs, SpectrumKind};
+
+/// Reads and validates a ship file; errors name the file.
+pub fn load_ship(path: &Path) -> Result<Ship> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("reading ship file {}", path.display()))?;
+    Ship::from_toml(&text).with_context(|| format!("in ship file {}", path.display()))
+}
+
+/// `A:B:STEP` frequency grid [rad/s].
+#[derive(Debug, Clone, PartialEq)]
+pub struct OmegaSteps {
+    /// Lower limit.
+    pub lo: f64,
+    /// Upper limit.
+    pub hi: f64,
+    /// Step.
+    pub step: f64,
+}
+
+impl FromStr for OmegaSteps {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        let v: Vec<f64> = s
+            .split(':')
+            .map(|p| p.trim().parse::<f64>())
+            .collect::<std::result::Result<_, _>>()
+            .map_err(|e| format!("`{s}`: {e}"))?;
+        let [lo, hi, step] = v[..] else {
+            return Err(format!("`{s}`: expected A:B:STEP in rad/s"));
+        };
+        if !(lo >= 0.0 && hi > lo && step > 0.0 && hi <= 20.0)
+            || !(lo.is_finite() && hi.is_finite() && step.is_finite())
+        {
+            return Err(format!("`{s}`: need 0 ≤ A < B ≤ 20 rad/s and STEP > 0"));
+        }
+        if (hi - lo) / step > 100_000.0 {
+            return Err(format!("`{s}`: more than 100000 frequencies"));
+        }
+        Ok(OmegaSteps { lo, hi, step })
+    }
+}
+
+impl OmegaSteps {
+    /// The frequencies, A to B inclusive (B included when it falls on the grid to 1e-9).
+    pub fn values(&self) -> Vec<f64> {
+        let n = ((self.hi - self.lo) / self.step + 1e-9).floor() as usize;
+        (0..=n).map(|i| self.lo + i as f64 * self.step).collect()
+    }
+}
+
+/// `A:B` integration range [rad/s].
+#[derive(Debug, Clone, PartialEq)]
+pub struct OmegaRange {
+    /// Lower limit.
+    pub lo: f64,
+    /// Upper limit.
+    pub hi: f64,
+}
+
+impl FromStr for OmegaRange {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        let v: Vec<f64> = s
+            .split(':')
+            .map(|p| p.trim().parse::<f64>())
+            .collect::<std::result::Result<_, _>>()
+            .map_err(|e| format!("`{s}`: {e}"))?;
+        let [lo, hi] = v[..] else {
+            return Err(format!("`{s}`: expected A:B in rad/s"));
+        };
+        searisk::waves::spectrum::check_omega_range(lo, hi).map_err(|e| e.to_string())?;
+        Ok(OmegaRange { lo, hi })
+    }
+}
+
+/// The chosen period.
+pub fn period(p: &PeriodArgs) -> Period {
+    match (p.tp, p.tz, p.ts) {
+        (Some(t), _, _) => Period::Peak(t),
+        (_, Some(t), _) => Period::ZeroCrossing(t),
+        (_, _, Some(t)) => Period::Mean(t),
+        // invariant: clap's ArgGroup requires exactly one of the three.
+        _ => unreachable!("clap requires one of --tp, --tz, --ts"),
+    }
+}
+
+/// A spectrum of the given family.
+pub fn spectrum(kind: SpectrumKind, hs: f64, p: Period, gamma: f64) -> Result<Spectrum> {
+    Ok(match kind {
+        SpectrumKind::JonswapSeed => Spectrum::seed_jonswap(hs, p, gamma)?,
+        SpectrumKind::Jonswap => Spectrum::jonswap(hs, p, gamma)?,
+        SpectrumKind::Pm => Spectrum::pierson_moskowitz(hs, p)?,
+    })
+}
+
+/// `stats`' rule: --tp selects the DNV JONSWAP, --ts or --tz the report's generalized JONSWAP.
+pub fn stats_spectrum(hs: f64, p: &PeriodArgs, gamma: f64) -> Result<Spectrum> {
+    let per = period(p);
+    let kind = if matches!(per, Period::Peak(_)) {
+        SpectrumKind::Jonswap
+    } else {
+        SpectrumKind::JonswapSeed
+    };
+    spectrum(kind, hs, per, gamma)
+}
+
+/// An optional spreading.
+pub fn spreading(n: Option<i64>) -> Result<Option<Spreading>> {
+    Ok(n.map(Spreading::cos_n)
+        .transpose()
+        .context("--spreading-n")?)
+}
+
+/// Point indices for the names given (all points when none).
+pub fn point_indices(ship: &Ship, names: &[String]) -> Result<Vec<usize>> {
+    if names.is_empty() {
+        return Ok((0..ship.points.len()).collect());
+    }
+    names
+        .iter()
+        .map(|n| ship.point_index(n).context("--point"))
+        .collect()
+}
+
+/// Checks a heading [deg] (0–360) and returns radians.
+pub fn heading(deg: f64) -> Result<f64> {
+    Ok(searisk::error::require_in("--heading-deg", deg, 0.0, 360.0, false, "deg")?.to_radians())
+}
+
+/// Checks a speed [kn] against the ship's Froude range and returns m/s.
+pub fn speed(ship: &Ship, kn: f64) -> Result<f64> {
+    let v = searisk::units::knots_to_ms(kn);
+    ship.check_speed("--speed-kn", v).map_err(|_| {
+        anyhow::anyhow!(
+            "--speed-kn = {kn} is out of range: allowed 0 to {:.1} kn (Froude number 0 to {} for Lpp {} m)",
+            searisk::units::ms_to_knots(searisk::ship::MAX_FROUDE * (ship.g * ship.lpp).sqrt()),
+            searisk::ship::MAX_FROUDE,
+            ship.lpp
+        )
+    })
+}
+
+/// Checks an exposure time [h] and returns seconds.
+pub fn exposure(hours: f64) -> Result<f64> {
+    Ok(searisk::error::require_in("--hours", hours, 0.0, 1e5, true, "h")? * 3600.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn omega_grids_parse_and_include_the_end() {
+        let g: OmegaSteps = "0.05:4.0:0.05".parse().unwrap();
+        let v = g.values();
+        assert_eq!(v.len(), 80);
+        assert!((v[79] - 4.0).abs() < 1e-12);
+        assert!("1:0.5:0.1".parse::<OmegaSteps>().is_err());
+        assert!("0:1".parse::<OmegaSteps>().is_err());
+        assert!("0:1:-1".parse::<OmegaSteps>().is_err());
+        assert!("0.05:4".parse::<OmegaRange>().is_ok());
+        assert!("a:4".parse::<OmegaRange>().is_err());
+    }
+}

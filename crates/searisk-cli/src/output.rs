@@ -1,0 +1,260 @@
+//! Output plumbing: formats, comment headers, CSV/JSON/table writers and atomic file writes.
+
+use std::io::Write;
+use std::path::Path;
+
+use anyhow::{Context, Result};
+
+/// Output format of `rao`, `stats`, `spectrum` and `ship`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// Aligned columns for reading.
+    Table,
+    /// Tidy CSV with `#` comment lines first.
+    Csv,
+    /// JSON object with a `header` and `rows`.
+    Json,
+}
+
+/// The conventions every output states (DESIGN.md).
+pub const CONVENTIONS: &[&str] = &[
+    "units: SI (m, s, rad, N); speeds in kn and headings in deg where the column says so",
+    "axes: x forward from amidships, y to port, z up from the calm waterline; pitch positive bow down",
+    "heading: 180 deg head seas, 90 deg beam seas, 0 deg following seas",
+    "phase: response = Re{amplitude * exp(i*(|omega_e|*t + phase))} for wave elevation cos(|omega_e|*t) at amidships",
+    "spectra one-sided in omega (m^2 s/rad); moments m_n = integral of |omega_e|^n |RAO|^2 S d(omega)",
+];
+
+/// The header lines: tool, version, conventions, then the command's own lines.
+pub fn header(extra: &[String]) -> Vec<String> {
+    let mut h = vec![format!(
+        "searisk {} ({})",
+        env!("CARGO_PKG_VERSION"),
+        "closed-form seakeeping, Jensen, Mansour & Olsen 2004"
+    )];
+    h.extend(CONVENTIONS.iter().map(|s| s.to_string()));
+    h.extend(extra.iter().cloned());
+    h
+}
+
+/// A cell: text, a number, or empty.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Cell {
+    /// Text.
+    Text(String),
+    /// A number (always finite: callers check).
+    Num(f64),
+    /// Not applicable.
+    Empty,
+}
+
+impl From<&str> for Cell {
+    fn from(s: &str) -> Self {
+        Cell::Text(s.to_string())
+    }
+}
+impl From<String> for Cell {
+    fn from(s: String) -> Self {
+        Cell::Text(s)
+    }
+}
+impl From<f64> for Cell {
+    fn from(v: f64) -> Self {
+        Cell::Num(v)
+    }
+}
+impl From<Option<f64>> for Cell {
+    fn from(v: Option<f64>) -> Self {
+        v.map_or(Cell::Empty, Cell::Num)
+    }
+}
+
+impl Cell {
+    fn text(&self) -> String {
+        match self {
+            Cell::Text(s) => s.clone(),
+            Cell::Num(v) => format_num(*v),
+            Cell::Empty => String::new(),
+        }
+    }
+    fn json(&self) -> serde_json::Value {
+        match self {
+            Cell::Text(s) => serde_json::Value::String(s.clone()),
+            Cell::Num(v) => serde_json::Number::from_f64(*v)
+                .map_or(serde_json::Value::Null, serde_json::Value::Number),
+            Cell::Empty => serde_json::Value::Null,
+        }
+    }
+}
+
+/// Numbers to 6 significant digits, without exponent for ordinary magnitudes.
+pub fn format_num(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let a = v.abs();
+    if (1e-4..1e7).contains(&a) {
+        let digits = (5 - a.log10().floor() as i32).max(0) as usize;
+        let s = format!("{v:.digits$}");
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    } else {
+        format!("{v:.5e}")
+    }
+}
+
+/// A table: header lines, column names and rows.
+#[derive(Debug, Clone, Default)]
+pub struct Table {
+    /// `#` comment lines (without the `#`).
+    pub header: Vec<String>,
+    /// Column names.
+    pub columns: Vec<String>,
+    /// Rows of cells.
+    pub rows: Vec<Vec<Cell>>,
+}
+
+impl Table {
+    /// A table with the given header lines and columns.
+    pub fn new(header: Vec<String>, columns: &[&str]) -> Self {
+        Table {
+            header,
+            columns: columns.iter().map(|s| s.to_string()).collect(),
+            rows: vec![],
+        }
+    }
+
+    /// Renders in `format`.
+    pub fn render(&self, format: Format) -> Result<String> {
+        Ok(match format {
+            Format::Csv => self.csv()?,
+            Format::Json => self.json()?,
+            Format::Table => self.text(),
+        })
+    }
+
+    /// Tidy CSV with `#` comment lines first.
+    pub fn csv(&self) -> Result<String> {
+        let mut out = String::new();
+        for h in &self.header {
+            out.push_str("# ");
+            out.push_str(h);
+            out.push('\n');
+        }
+        let mut w = csv::Writer::from_writer(vec![]);
+        w.write_record(&self.columns)?;
+        for r in &self.rows {
+            w.write_record(r.iter().map(Cell::text))?;
+        }
+        out.push_str(std::str::from_utf8(
+            &w.into_inner().context("flushing CSV")?,
+        )?);
+        Ok(out)
+    }
+
+    /// JSON: `{"header": [...], "columns": [...], "rows": [{column: value}]}`.
+    pub fn json(&self) -> Result<String> {
+        let rows: Vec<serde_json::Value> = self
+            .rows
+            .iter()
+            .map(|r| {
+                serde_json::Value::Object(
+                    self.columns
+                        .iter()
+                        .cloned()
+                        .zip(r.iter().map(Cell::json))
+                        .collect(),
+                )
+            })
+            .collect();
+        let v = serde_json::json!({ "header": self.header, "columns": self.columns, "rows": rows });
+        Ok(serde_json::to_string_pretty(&v)? + "\n")
+    }
+
+    /// Aligned text columns.
+    pub fn text(&self) -> String {
+        let cells: Vec<Vec<String>> = self
+            .rows
+            .iter()
+            .map(|r| r.iter().map(Cell::text).collect())
+            .collect();
+        let mut widths: Vec<usize> = self.columns.iter().map(|c| c.chars().count()).collect();
+        for r in &cells {
+            for (w, c) in widths.iter_mut().zip(r) {
+                *w = (*w).max(c.chars().count());
+            }
+        }
+        let mut out = String::new();
+        for h in &self.header {
+            out.push_str("# ");
+            out.push_str(h);
+            out.push('\n');
+        }
+        let line = |items: &[String]| -> String {
+            items
+                .iter()
+                .zip(&widths)
+                .map(|(c, w)| format!("{c:>w$}"))
+                .collect::<Vec<_>>()
+                .join("  ")
+                .trim_end()
+                .to_string()
+                + "\n"
+        };
+        out.push_str(&line(&self.columns));
+        for r in &cells {
+            out.push_str(&line(r));
+        }
+        out
+    }
+}
+
+/// Writes `contents` to `path` through a temporary file in the same folder and a rename, so a
+/// failed run never leaves half a file.
+pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .context("output path has no file name")?
+        .to_string_lossy();
+    let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
+    let result = (|| -> Result<()> {
+        let mut f =
+            std::fs::File::create(&tmp).with_context(|| format!("creating {}", tmp.display()))?;
+        f.write_all(contents)?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path).with_context(|| format!("renaming to {}", path.display()))?;
+        Ok(())
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_compact_and_round_trip_to_six_digits() {
+        assert_eq!(format_num(1.0), "1");
+        assert_eq!(format_num(0.123456789), "0.123457");
+        assert_eq!(format_num(123456.789), "123457");
+        assert_eq!(format_num(-2.5), "-2.5");
+        assert_eq!(format_num(1.5e9), "1.50000e9");
+    }
+
+    #[test]
+    fn csv_quotes_names_with_commas() {
+        let mut t = Table::new(vec!["h".into()], &["a", "b"]);
+        t.rows.push(vec!["x,y".into(), Cell::Empty]);
+        assert_eq!(t.csv().unwrap(), "# h\na,b\n\"x,y\",\n");
+    }
+}
