@@ -1,0 +1,98 @@
+//! Writes the comparison with PDStrip for docs/validation.md: a Markdown table of discrepancy
+//! measures on stdout and SVG figures into the folder given (default docs/figures).
+//!
+//! `cargo run --release -p searisk-cli --example pdstrip_validation -- docs/figures > /tmp/table.md`
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+use searisk_cli::output::write_atomic;
+use searisk_cli::plot::{panels, Panel, Series};
+use searisk_cli::validation::{compare, Case, QUANTITIES};
+
+fn main() -> Result<()> {
+    let dir = PathBuf::from(
+        std::env::args()
+            .nth(1)
+            .unwrap_or_else(|| "docs/figures".into()),
+    );
+    std::fs::create_dir_all(&dir)?;
+    let text = std::fs::read_to_string("test-data/pdstrip/pdstrip_rao_subset.csv")?;
+    let curves = compare(&text)?;
+    println!("| hull | kn | heading | quantity | peak ratio | nRMS | ratio at ω = 0.2 |");
+    println!("|---|---|---|---|---|---|---|");
+    for ((case, q), c) in &curves {
+        println!(
+            "| {} | {} | {} | {} | {:.2} | {:.2} | {:.3} |",
+            case.hull,
+            case.speed_kn,
+            case.heading_deg,
+            q,
+            c.peak_ratio(),
+            c.nrms(),
+            c.long_wave_ratio()
+        );
+    }
+    let figures = [
+        ("box", 0, 180),
+        ("box", 5, 120),
+        ("box", 40, 180),
+        ("vhull", 5, 180),
+        ("vhull", 5, 60),
+        ("vhull", 40, 180),
+        ("vhull", 40, 30),
+    ];
+    for (hull, kn, heading) in figures {
+        let case = Case {
+            hull: hull.into(),
+            speed_kn: kn,
+            heading_deg: heading,
+        };
+        let ps: Vec<Panel> = QUANTITIES
+            .iter()
+            .filter_map(|(name, q, _, _)| {
+                let c = curves.get(&(case.clone(), name.to_string()))?;
+                let unit = if *name == "vbm_midship" {
+                    "kN·m/m".to_string()
+                } else {
+                    q.rao_unit().to_string()
+                };
+                Some(Panel {
+                    title: name.to_string(),
+                    x_label: "wave frequency ω [rad/s]".into(),
+                    y_label: unit,
+                    series: vec![
+                        Series {
+                            label: "searisk".into(),
+                            points: c
+                                .omega
+                                .iter()
+                                .copied()
+                                .zip(c.ours.iter().copied())
+                                .collect(),
+                        },
+                        Series {
+                            label: "PDStrip".into(),
+                            points: c
+                                .omega
+                                .iter()
+                                .copied()
+                                .zip(c.reference.iter().copied())
+                                .collect(),
+                        },
+                    ],
+                })
+            })
+            .collect();
+        let svg = panels(
+            &format!("{hull}, {kn} kn, heading {heading}°: searisk closed form vs PDStrip"),
+            &ps,
+            3,
+        )?;
+        write_atomic(
+            &dir.join(format!("pdstrip_{hull}_{kn}kn_{heading}.svg")),
+            svg.as_bytes(),
+        )?;
+    }
+    Ok(())
+}

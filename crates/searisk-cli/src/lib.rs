@@ -1,0 +1,190 @@
+//! The `searisk` command line as a library: argument definitions, the subcommands, output
+//! writers and plots. The binary (`main.rs`) only calls [`run`].
+//!
+//! Exit codes: 0 success; 1 bad input (the message names the field, the value and the allowed
+//! range); 2 usage error (unknown option, malformed argument).
+
+pub mod assess;
+pub mod commands;
+pub mod inputs;
+pub mod output;
+pub mod plot;
+pub mod validation;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+
+use crate::inputs::{OmegaRange, OmegaSteps};
+use crate::output::Format;
+
+const ABOUT: &str = "Early-design seakeeping risk for ships: closed-form motions, accelerations, relative motion and \
+wave bending moment (Jensen, Mansour & Olsen 2004), short-term statistics in JONSWAP seas, extremes, slamming and \
+green water.\n\nConventions: SI units; x forward from amidships, y to port, z up from the calm waterline; pitch \
+positive bow down; heading 180 deg = head seas, 90 = beam seas, 0 = following seas.";
+
+#[derive(Parser, Debug)]
+#[command(name = "searisk", version, about = ABOUT, long_about = ABOUT)]
+pub struct Cli {
+    #[command(subcommand)]
+    /// The subcommand.
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Validate a ship file and print its particulars and derived values (Δ, C_B, B/T, Fn).
+    Ship(ShipArgs),
+    /// Print a wave spectrum S(ω) [m²·s/rad] on a frequency grid.
+    Spectrum(SpectrumArgs),
+    /// Transfer functions (RAOs) per metre of wave amplitude at one speed and heading.
+    Rao(RaoArgs),
+    /// Short-term statistics in one sea state: standard deviations, periods, extremes, slamming
+    /// and green-water probabilities and rates.
+    Stats(StatsArgs),
+    /// The main job: a ship over speeds × headings in a sea state, with a summary, CSV files and
+    /// SVG plots. With no arguments it runs the built-in SuperSeaCat 3.
+    Assess(assess::AssessArgs),
+}
+
+/// Arguments of `searisk ship`.
+#[derive(Args, Debug)]
+pub struct ShipArgs {
+    /// Ship file (TOML; see docs/ship-file.md).
+    pub file: PathBuf,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+}
+
+/// The sea state's period: exactly one of --tp, --tz, --ts.
+#[derive(Args, Debug, Clone)]
+#[group(required = true, multiple = false)]
+pub struct PeriodArgs {
+    /// Peak period T_p [s].
+    #[arg(long, value_name = "T")]
+    pub tp: Option<f64>,
+    /// Zero up-crossing period T_z [s].
+    #[arg(long, value_name = "T")]
+    pub tz: Option<f64>,
+    /// Mean period T_S = T₁ [s] (the report's generalized JONSWAP parameter).
+    #[arg(long, value_name = "T")]
+    pub ts: Option<f64>,
+}
+
+/// Spectrum families.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SpectrumKind {
+    /// The report's generalized JONSWAP, eqs. (6.2)–(6.5), in (Hs, Ts, γ).
+    JonswapSeed,
+    /// DNV-RP-C205 JONSWAP in (Hs, Tp, γ).
+    Jonswap,
+    /// Two-parameter Pierson–Moskowitz (ITTC), exactly normalised.
+    Pm,
+}
+
+/// Arguments of `searisk spectrum`.
+#[derive(Args, Debug)]
+pub struct SpectrumArgs {
+    /// Spectrum family.
+    #[arg(long, value_enum)]
+    pub kind: SpectrumKind,
+    /// Significant wave height H_s [m].
+    #[arg(long, value_name = "H")]
+    pub hs: f64,
+    #[command(flatten)]
+    pub period: PeriodArgs,
+    /// Peak enhancement factor γ, 1 to 6 (ignored by pm).
+    #[arg(long, value_name = "G", default_value_t = 3.3)]
+    pub gamma: f64,
+    /// Frequency grid A:B:STEP [rad/s].
+    #[arg(long, value_name = "A:B:STEP", default_value = "0.05:4.0:0.05")]
+    pub omega: OmegaSteps,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+}
+
+/// Ship, speed and heading, shared by `rao` and `stats`.
+#[derive(Args, Debug, Clone)]
+pub struct ConditionArgs {
+    /// Ship file (TOML; see docs/ship-file.md).
+    #[arg(long, value_name = "FILE")]
+    pub ship: PathBuf,
+    /// Ship speed [kn], 0 up to Froude number 1.0.
+    #[arg(long, value_name = "V")]
+    pub speed_kn: f64,
+    /// Heading β [deg]: 180 head seas, 90 beam seas, 0 following seas (0–360; port and
+    /// starboard are symmetric).
+    #[arg(long, value_name = "BETA")]
+    pub heading_deg: f64,
+    /// Points (names from the ship file) for point quantities; default all points.
+    #[arg(long = "point", value_name = "NAME")]
+    pub points: Vec<String>,
+}
+
+/// Arguments of `searisk rao`.
+#[derive(Args, Debug)]
+pub struct RaoArgs {
+    #[command(flatten)]
+    pub condition: ConditionArgs,
+    /// Wave-frequency grid A:B:STEP [rad/s].
+    #[arg(long, value_name = "A:B:STEP", default_value = "0.05:4.0:0.05")]
+    pub omega: OmegaSteps,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+}
+
+/// Arguments of `searisk stats`.
+#[derive(Args, Debug)]
+pub struct StatsArgs {
+    #[command(flatten)]
+    pub condition: ConditionArgs,
+    /// Significant wave height H_s [m].
+    #[arg(long, value_name = "H")]
+    pub hs: f64,
+    /// Sea-state period: --tp selects the DNV JONSWAP; --ts or --tz the report's generalized
+    /// JONSWAP (eq. 6.6 converts T_z).
+    #[command(flatten)]
+    pub period: PeriodArgs,
+    /// Peak enhancement factor γ, 1 to 6.
+    #[arg(long, value_name = "G", default_value_t = 3.3)]
+    pub gamma: f64,
+    /// cosⁿ spreading exponent (even, 2–100): short-crested seas. Long-crested when omitted.
+    #[arg(long, value_name = "N")]
+    pub spreading_n: Option<i64>,
+    /// Exposure time for extremes and counts [h].
+    #[arg(long, value_name = "H", default_value_t = 1.0)]
+    pub hours: f64,
+    /// Integration range of the wave frequency A:B [rad/s]. With forward speed the relative
+    /// velocity variance, and so the slamming rate, depends on the upper limit.
+    #[arg(long, value_name = "A:B", default_value = "0.05:4.0")]
+    pub omega_range: OmegaRange,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+}
+
+/// Parses the arguments, runs the subcommand and prints its output.
+pub fn run() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Ship(a) => commands::ship(a),
+        Command::Spectrum(a) => commands::spectrum(a),
+        Command::Rao(a) => commands::rao(a),
+        Command::Stats(a) => commands::stats(a),
+        Command::Assess(a) => assess::run(a),
+    };
+    match result {
+        Ok(text) => {
+            print!("{text}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(1)
+        }
+    }
+}
