@@ -145,6 +145,9 @@ impl Assessment {
     }
 }
 
+/// One plotted transfer-function curve, as a function of the frequency response.
+type Curve = Box<dyn Fn(&searisk::seakeeping::FrequencyResponse) -> f64>;
+
 /// The point the plots focus on: `FP` if the ship has one, else the most forward point.
 fn focus_point(ship: &Ship) -> Option<usize> {
     ship.point_index("FP").ok().or_else(|| {
@@ -296,7 +299,7 @@ pub fn run(a: &AssessArgs) -> Result<String> {
         }
         let label = format!("{} kn", format_num(cfg.speeds_kn[i]));
         let xf = fp.map_or(0.0, |p| ship.points[p].x);
-        let curves: [Box<dyn Fn(&searisk::seakeeping::FrequencyResponse) -> f64>; 4] = [
+        let curves: [Curve; 4] = [
             Box::new(|fr| fr.vertical.heave.norm()),
             Box::new(|fr| fr.vertical.pitch.norm().to_degrees()),
             Box::new(move |fr| fr.at(xf).acceleration.norm()),

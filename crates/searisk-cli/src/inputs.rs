@@ -117,9 +117,7 @@ pub fn stats_spectrum(hs: f64, p: &PeriodArgs, gamma: f64) -> Result<Spectrum> {
 
 /// An optional spreading.
 pub fn spreading(n: Option<i64>) -> Result<Option<Spreading>> {
-    Ok(n.map(Spreading::cos_n)
-        .transpose()
-        .context("--spreading-n")?)
+    n.map(Spreading::cos_n).transpose().context("--spreading-n")
 }
 
 /// Point indices for the names given (all points when none).

@@ -35,16 +35,21 @@ pub struct Cli {
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// Validate a ship file and print its particulars and derived values (Δ, C_B, B/T, Fn).
+    #[command(allow_negative_numbers = true)]
     Ship(ShipArgs),
     /// Print a wave spectrum S(ω) [m²·s/rad] on a frequency grid.
+    #[command(allow_negative_numbers = true)]
     Spectrum(SpectrumArgs),
     /// Transfer functions (RAOs) per metre of wave amplitude at one speed and heading.
+    #[command(allow_negative_numbers = true)]
     Rao(RaoArgs),
     /// Short-term statistics in one sea state: standard deviations, periods, extremes, slamming
     /// and green-water probabilities and rates.
+    #[command(allow_negative_numbers = true)]
     Stats(StatsArgs),
     /// The main job: a ship over speeds × headings in a sea state, with a summary, CSV files and
     /// SVG plots. With no arguments it runs the built-in SuperSeaCat 3.
+    #[command(allow_negative_numbers = true)]
     Assess(assess::AssessArgs),
 }
 

@@ -180,7 +180,7 @@ pub fn polar(title: &str, unit: &str, series: &[Series]) -> Result<String> {
 }
 
 fn nice_step(x: f64) -> f64 {
-    if !(x > 0.0) || !x.is_finite() {
+    if x.is_nan() || x <= 0.0 || !x.is_finite() {
         return 1.0;
     }
     let p = 10f64.powf(x.log10().floor());

@@ -128,7 +128,7 @@ mod tests {
         for (v, beta_deg) in [(0.0, 180.0), (10.0, 150.0), (20.0, 120.0), (5.0, 30.0)] {
             for i in 1..60 {
                 let w = 0.1 + 0.05 * i as f64;
-                let kin = Kinematics::new(w, v, (beta_deg as f64).to_radians(), GRAVITY);
+                let kin = Kinematics::new(w, v, f64::to_radians(beta_deg), GRAVITY);
                 if kin.alpha <= 0.05 {
                     continue;
                 }

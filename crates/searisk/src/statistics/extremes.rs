@@ -15,7 +15,7 @@ pub fn most_probable_largest(std: f64, tz: Option<f64>, exposure: f64) -> Result
         Error::Inconsistent("a response with variance but no zero-crossing period".into())
     })?;
     let n = exposure / tz;
-    if !(n > 1.0) {
+    if n.is_nan() || n <= 1.0 {
         return Err(Error::OutOfRange {
             field: "exposure time".into(),
             value: format!("{exposure} s"),

@@ -29,7 +29,16 @@ impl FrequencyGrid {
             });
         }
         let h = (hi - lo) / intervals as f64;
-        let omega = (0..=intervals).map(|i| lo + i as f64 * h).collect();
+        // The last node is exactly `hi`, so the range reported is the range asked for.
+        let omega = (0..=intervals)
+            .map(|i| {
+                if i == intervals {
+                    hi
+                } else {
+                    lo + i as f64 * h
+                }
+            })
+            .collect();
         let weight = (0..=intervals)
             .map(|i| {
                 let c = if i == 0 || i == intervals {

@@ -177,7 +177,7 @@ impl Spectrum {
     /// The ω⁻⁵ exp(−c ω⁻⁴) factor is evaluated as one exponential so that small ω gives 0,
     /// never 0·∞.
     pub fn density(&self, omega: f64) -> f64 {
-        if !(omega > 0.0) || !omega.is_finite() {
+        if omega.is_nan() || omega <= 0.0 || !omega.is_finite() {
             return 0.0;
         }
         match *self {
