@@ -1,1 +1,61 @@
-fn main() {}
+//! Benchmarks: one RAO curve (200 frequencies) and the full default `assess` grid
+//! (SuperSeaCat 3, 4 speeds × 13 headings, cos² spreading over 24 directions, 801 frequencies).
+//! The baseline `assess_grid_direct` sums the spreading directions per heading without sharing
+//! them across headings, so the two can be quoted as a ratio from the same run.
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use num_complex::Complex64;
+use searisk::seakeeping::{Quantity, ResponseModel};
+use searisk::statistics::{FrequencyGrid, SeaState, ShortTerm};
+use searisk::waves::spectrum::Period;
+use searisk::waves::{Spectrum, Spreading};
+use searisk::Ship;
+
+fn setup() -> (Ship, ShortTerm, Vec<f64>, Vec<f64>) {
+    let ship = Ship::from_toml(searisk::ship::SSC3_TOML).unwrap();
+    let mut responses = vec![];
+    for q in Quantity::ALL {
+        if q.at_point() {
+            responses.extend((0..ship.points.len()).map(|i| searisk::seakeeping::ResponseId { quantity: q, point: Some(i) }));
+        } else {
+            responses.push(searisk::seakeeping::ResponseId { quantity: q, point: None });
+        }
+    }
+    let sea = SeaState::short_crested(Spectrum::jonswap(2.5, Period::Peak(8.0), 3.3).unwrap(), Spreading::cos_n(2).unwrap());
+    let st = ShortTerm::new(&ship, &sea, FrequencyGrid::default_grid(), responses).unwrap();
+    let speeds = [5.0, 20.0, 30.0, 40.0].map(searisk::units::knots_to_ms).to_vec();
+    let headings = (0..=12).map(|i| f64::to_radians(15.0 * i as f64)).collect();
+    (ship, st, speeds, headings)
+}
+
+fn benches(c: &mut Criterion) {
+    let (ship, st, speeds, headings) = setup();
+    let model = ResponseModel::new(&ship);
+    let omegas: Vec<f64> = (0..200).map(|i| 0.05 + i as f64 * 0.02).collect();
+    let mut out = vec![Complex64::default(); omegas.len() * 7];
+    let x = ship.points[ship.point_index("FP").unwrap()].x;
+    c.bench_function("rao_curve_200", |b| {
+        b.iter(|| {
+            for (i, &w) in omegas.iter().enumerate() {
+                let fr = model.evaluate(w, black_box(20.0), std::f64::consts::PI);
+                for (j, q) in Quantity::ALL.iter().enumerate() {
+                    out[i * 7 + j] = fr.value(*q, x);
+                }
+            }
+            black_box(&out);
+        })
+    });
+    let mut group = c.benchmark_group("assess");
+    group.sample_size(20);
+    group.bench_function("assess_grid_shared_directions", |b| b.iter(|| black_box(st.moments_grid(&speeds, &headings, |_, _| {}))));
+    group.bench_function("assess_grid_direct", |b| {
+        b.iter(|| {
+            let r: Vec<Vec<_>> = speeds.iter().map(|&v| headings.iter().map(|&h| st.moments(v, h)).collect()).collect();
+            black_box(r)
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(seakeeping, benches);
+criterion_main!(seakeeping);
