@@ -79,8 +79,7 @@ impl Assessment {
     pub fn from_args(a: &AssessArgs) -> Result<Self> {
         let ship = match &a.ship {
             Some(p) => inputs::load_ship(p)?,
-            // invariant: the embedded ship file is tested valid (ship::tests).
-            None => Ship::from_toml(searisk::ship::SSC3_TOML).expect("built-in ship is valid"),
+            None => Ship::from_toml(searisk::ship::SSC3_TOML).expect("built-in ship is valid"), // invariant: tested in ship::tests
         };
         ensure!(
             !a.speeds_kn.is_empty(),

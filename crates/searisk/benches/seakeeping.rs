@@ -16,14 +16,27 @@ fn setup() -> (Ship, ShortTerm, Vec<f64>, Vec<f64>) {
     let mut responses = vec![];
     for q in Quantity::ALL {
         if q.at_point() {
-            responses.extend((0..ship.points.len()).map(|i| searisk::seakeeping::ResponseId { quantity: q, point: Some(i) }));
+            responses.extend(
+                (0..ship.points.len()).map(|i| searisk::seakeeping::ResponseId {
+                    quantity: q,
+                    point: Some(i),
+                }),
+            );
         } else {
-            responses.push(searisk::seakeeping::ResponseId { quantity: q, point: None });
+            responses.push(searisk::seakeeping::ResponseId {
+                quantity: q,
+                point: None,
+            });
         }
     }
-    let sea = SeaState::short_crested(Spectrum::jonswap(2.5, Period::Peak(8.0), 3.3).unwrap(), Spreading::cos_n(2).unwrap());
+    let sea = SeaState::short_crested(
+        Spectrum::jonswap(2.5, Period::Peak(8.0), 3.3).unwrap(),
+        Spreading::cos_n(2).unwrap(),
+    );
     let st = ShortTerm::new(&ship, &sea, FrequencyGrid::default_grid(), responses).unwrap();
-    let speeds = [5.0, 20.0, 30.0, 40.0].map(searisk::units::knots_to_ms).to_vec();
+    let speeds = [5.0, 20.0, 30.0, 40.0]
+        .map(searisk::units::knots_to_ms)
+        .to_vec();
     let headings = (0..=12).map(|i| f64::to_radians(15.0 * i as f64)).collect();
     (ship, st, speeds, headings)
 }
@@ -47,10 +60,15 @@ fn benches(c: &mut Criterion) {
     });
     let mut group = c.benchmark_group("assess");
     group.sample_size(20);
-    group.bench_function("assess_grid_shared_directions", |b| b.iter(|| black_box(st.moments_grid(&speeds, &headings, |_, _| {}))));
+    group.bench_function("assess_grid_shared_directions", |b| {
+        b.iter(|| black_box(st.moments_grid(&speeds, &headings, |_, _| {})))
+    });
     group.bench_function("assess_grid_direct", |b| {
         b.iter(|| {
-            let r: Vec<Vec<_>> = speeds.iter().map(|&v| headings.iter().map(|&h| st.moments(v, h)).collect()).collect();
+            let r: Vec<Vec<_>> = speeds
+                .iter()
+                .map(|&v| headings.iter().map(|&h| st.moments(v, h)).collect())
+                .collect();
             black_box(r)
         })
     });

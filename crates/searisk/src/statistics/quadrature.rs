@@ -56,13 +56,12 @@ impl FrequencyGrid {
 
     /// The default grid: [`DEFAULT_OMEGA_RANGE`] with [`DEFAULT_INTERVALS`].
     pub fn default_grid() -> Self {
-        // invariant: the default range and interval count are valid constants.
         Self::simpson(
             DEFAULT_OMEGA_RANGE.0,
             DEFAULT_OMEGA_RANGE.1,
             DEFAULT_INTERVALS,
         )
-        .expect("valid default grid")
+        .expect("valid default grid") // invariant: the default range and count are valid
     }
 
     /// The frequencies [rad/s].
