@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use anyhow::{ensure, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use searisk::seakeeping::{Quantity, ResponseModel};
+use searisk::seakeeping::{Quantity, ResponseId, ResponseModel};
 use searisk::statistics::quadrature::DEFAULT_INTERVALS;
 use searisk::statistics::summary::RowKind;
 use searisk::statistics::{summarize, FrequencyGrid, SeaState, ShortTerm, StatRow};
@@ -14,9 +14,7 @@ use searisk::waves::spectrum::Period;
 use searisk::waves::{Spectrum, Spreading};
 use searisk::Ship;
 
-use crate::commands::{
-    is, point_name, push_stat_rows, sea_header, standard_responses, STATS_COLUMNS,
-};
+use crate::commands::{is, push_stat_rows, rao_cells, sea_header, STATS_COLUMNS};
 use crate::inputs::{self, OmegaRange};
 use crate::output::{format_num, header, write_atomic, Cell, Table};
 use crate::plot::{self, Panel, Series};
@@ -127,7 +125,7 @@ impl Assessment {
             &self.ship,
             &self.sea,
             self.grid.clone(),
-            standard_responses(&points),
+            ResponseId::standard_set(&points),
         )?;
         let headings: Vec<f64> = self.headings_deg.iter().map(|d| d.to_radians()).collect();
         let m = st.moments_grid(&self.speeds, &headings, progress);
@@ -268,7 +266,7 @@ pub fn run(a: &AssessArgs) -> Result<String> {
         ],
     );
     let points: Vec<usize> = (0..ship.points.len()).collect();
-    let responses = standard_responses(&points);
+    let responses = ResponseId::standard_set(&points);
     let mut panel_series: Vec<Vec<Series>> = (0..4).map(|_| vec![]).collect();
     for (i, &v) in cfg.speeds.iter().enumerate() {
         let frs: Vec<_> = omegas
@@ -278,22 +276,9 @@ pub fn run(a: &AssessArgs) -> Result<String> {
         for r in &responses {
             let x = r.point.map_or(0.0, |p| ship.points[p].x);
             for fr in &frs {
-                let z = fr.value(r.quantity, x);
-                rao.rows.push(vec![
-                    cfg.speeds_kn[i].into(),
-                    fr.kin.omega.into(),
-                    fr.kin.omega_e.into(),
-                    r.quantity.name().into(),
-                    point_name(ship, r.point).into(),
-                    z.norm().into(),
-                    (if z.norm() > 0.0 {
-                        z.arg().to_degrees()
-                    } else {
-                        0.0
-                    })
-                    .into(),
-                    r.quantity.rao_unit().into(),
-                ]);
+                let mut cells = vec![cfg.speeds_kn[i].into()];
+                cells.extend(rao_cells(ship, r, x, fr)?);
+                rao.rows.push(cells);
             }
         }
         let label = format!("{} kn", format_num(cfg.speeds_kn[i]));

@@ -2,7 +2,7 @@
 //! library and back to tables.
 
 use anyhow::{ensure, Result};
-use searisk::seakeeping::{Quantity, ResponseId, ResponseModel};
+use searisk::seakeeping::{FrequencyResponse, ResponseId, ResponseModel};
 use searisk::statistics::events::slamming_threshold_velocity;
 use searisk::statistics::summary::RowKind;
 use searisk::statistics::{summarize, FrequencyGrid, SeaState, ShortTerm, StatRow};
@@ -13,25 +13,6 @@ use searisk::Ship;
 use crate::inputs;
 use crate::output::{header, Cell, Table};
 use crate::{RaoArgs, ShipArgs, SpectrumArgs, StatsArgs};
-
-/// The standard response set: heave, pitch, the four point quantities at each point, VBM.
-pub fn standard_responses(points: &[usize]) -> Vec<ResponseId> {
-    let mut v = Vec::new();
-    for q in Quantity::ALL {
-        if q.at_point() {
-            v.extend(points.iter().map(|&i| ResponseId {
-                quantity: q,
-                point: Some(i),
-            }));
-        } else {
-            v.push(ResponseId {
-                quantity: q,
-                point: None,
-            });
-        }
-    }
-    v
-}
 
 /// The `point` column: the point's name, or `-`.
 pub fn point_name(ship: &Ship, point: Option<usize>) -> String {
@@ -173,7 +154,7 @@ pub fn rao(a: &RaoArgs) -> Result<String> {
     let v = inputs::speed(&ship, c.speed_kn)?;
     let beta = inputs::heading(c.heading_deg)?;
     let points = inputs::point_indices(&ship, &c.points)?;
-    let responses = standard_responses(&points);
+    let responses = ResponseId::standard_set(&points);
     let model = ResponseModel::new(&ship);
     let omegas = a.omega.values();
     let extra = [
@@ -197,30 +178,36 @@ pub fn rao(a: &RaoArgs) -> Result<String> {
     for r in &responses {
         let x = r.point.map_or(0.0, |i| ship.points[i].x);
         for fr in &table {
-            let z = fr.value(r.quantity, x);
-            ensure!(
-                z.re.is_finite() && z.im.is_finite(),
-                "non-finite {} at omega {}",
-                r.quantity.name(),
-                fr.kin.omega
-            );
-            let phase = if z.norm() > 0.0 {
-                z.arg().to_degrees()
-            } else {
-                0.0
-            };
-            t.rows.push(vec![
-                fr.kin.omega.into(),
-                fr.kin.omega_e.into(),
-                r.quantity.name().into(),
-                point_name(&ship, r.point).into(),
-                z.norm().into(),
-                phase.into(),
-                r.quantity.rao_unit().into(),
-            ]);
+            t.rows.push(rao_cells(&ship, r, x, fr)?);
         }
     }
     t.render(a.format)
+}
+
+/// The `rao` columns from `omega_rad_s` on for one response at one frequency; `x` is the
+/// response's point x [m]. Fails on a non-finite value rather than printing NaN.
+pub fn rao_cells(ship: &Ship, r: &ResponseId, x: f64, fr: &FrequencyResponse) -> Result<Vec<Cell>> {
+    let z = fr.value(r.quantity, x);
+    ensure!(
+        z.re.is_finite() && z.im.is_finite(),
+        "non-finite {} at omega {}",
+        r.quantity.name(),
+        fr.kin.omega
+    );
+    let phase = if z.norm() > 0.0 {
+        z.arg().to_degrees()
+    } else {
+        0.0
+    };
+    Ok(vec![
+        fr.kin.omega.into(),
+        fr.kin.omega_e.into(),
+        r.quantity.name().into(),
+        point_name(ship, r.point).into(),
+        z.norm().into(),
+        phase.into(),
+        r.quantity.rao_unit().into(),
+    ])
 }
 
 /// The header lines describing a sea state and the integration.
@@ -305,7 +292,7 @@ pub fn stats(a: &StatsArgs) -> Result<String> {
         c.heading_deg
     )];
     extra.extend(sea_header(&sea, &grid, a.hours));
-    let st = ShortTerm::new(&ship, &sea, grid, standard_responses(&points))?;
+    let st = ShortTerm::new(&ship, &sea, grid, ResponseId::standard_set(&points))?;
     let moments = st.moments(v, beta);
     let rows = summarize(&ship, st.responses(), &moments, exposure)?;
     let mut t = Table::new(header(&extra), &STATS_COLUMNS);

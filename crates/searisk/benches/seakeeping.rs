@@ -13,22 +13,8 @@ use searisk::Ship;
 
 fn setup() -> (Ship, ShortTerm, Vec<f64>, Vec<f64>) {
     let ship = Ship::from_toml(searisk::ship::SSC3_TOML).unwrap();
-    let mut responses = vec![];
-    for q in Quantity::ALL {
-        if q.at_point() {
-            responses.extend(
-                (0..ship.points.len()).map(|i| searisk::seakeeping::ResponseId {
-                    quantity: q,
-                    point: Some(i),
-                }),
-            );
-        } else {
-            responses.push(searisk::seakeeping::ResponseId {
-                quantity: q,
-                point: None,
-            });
-        }
-    }
+    let points: Vec<usize> = (0..ship.points.len()).collect();
+    let responses = searisk::seakeeping::ResponseId::standard_set(&points);
     let sea = SeaState::short_crested(
         Spectrum::jonswap(2.5, Period::Peak(8.0), 3.3).unwrap(),
         Spreading::cos_n(2).unwrap(),

@@ -90,6 +90,28 @@ pub struct ResponseId {
     pub point: Option<usize>,
 }
 
+impl ResponseId {
+    /// The standard set: heave, pitch, then each point quantity at every point of `points`
+    /// (indices into [`Ship::points`]), then VBM, in [`Quantity::ALL`] order.
+    pub fn standard_set(points: &[usize]) -> Vec<ResponseId> {
+        let mut v = Vec::with_capacity(3 + 4 * points.len());
+        for quantity in Quantity::ALL {
+            if quantity.at_point() {
+                v.extend(points.iter().map(|&i| ResponseId {
+                    quantity,
+                    point: Some(i),
+                }));
+            } else {
+                v.push(ResponseId {
+                    quantity,
+                    point: None,
+                });
+            }
+        }
+        v
+    }
+}
+
 /// All transfer functions at one wave frequency, speed and heading (no allocation).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FrequencyResponse {

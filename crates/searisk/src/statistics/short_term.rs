@@ -258,23 +258,7 @@ mod tests {
     use std::f64::consts::PI;
 
     fn all_responses(ship: &Ship) -> Vec<ResponseId> {
-        let mut v = vec![];
-        for q in Quantity::ALL {
-            if q.at_point() {
-                for i in 0..ship.points.len() {
-                    v.push(ResponseId {
-                        quantity: q,
-                        point: Some(i),
-                    });
-                }
-            } else {
-                v.push(ResponseId {
-                    quantity: q,
-                    point: None,
-                });
-            }
-        }
-        v
+        ResponseId::standard_set(&(0..ship.points.len()).collect::<Vec<_>>())
     }
 
     #[test]
