@@ -14,7 +14,7 @@ use searisk::waves::spectrum::Period;
 use searisk::waves::{Spectrum, Spreading};
 use searisk::Ship;
 
-use crate::commands::{is, push_stat_rows, rao_cells, sea_header, STATS_COLUMNS};
+use crate::commands::{is, push_stat_rows, rao_cells, sea_header, RAO_COLUMNS, STATS_COLUMNS};
 use crate::inputs::{self, OmegaRange};
 use crate::output::{format_num, header, write_atomic, Cell, Table};
 use crate::plot::{self, Panel, Series};
@@ -254,16 +254,7 @@ pub fn run(a: &AssessArgs) -> Result<String> {
     let omegas: Vec<f64> = (0..=160).map(|i| 0.1 + i as f64 * 0.0225).collect();
     let mut rao = Table::new(
         header(&[format!("ship: {}; head seas (heading 180 deg)", ship.name)]),
-        &[
-            "speed_kn",
-            "omega_rad_s",
-            "omega_e_rad_s",
-            "quantity",
-            "point",
-            "amplitude",
-            "phase_deg",
-            "unit",
-        ],
+        &[&["speed_kn"][..], &RAO_COLUMNS[..]].concat(),
     );
     let points: Vec<usize> = (0..ship.points.len()).collect();
     let responses = ResponseId::standard_set(&points);

@@ -162,18 +162,7 @@ pub fn rao(a: &RaoArgs) -> Result<String> {
         "vbm: amplitude of eq. 3.1 with quasi-static phase (0 = hogging in phase with the wave at amidships)".to_string(),
         "omega_e_rad_s is signed (negative: following seas faster than the waves); phases refer to |omega_e|".to_string(),
     ];
-    let mut t = Table::new(
-        header(&extra),
-        &[
-            "omega_rad_s",
-            "omega_e_rad_s",
-            "quantity",
-            "point",
-            "amplitude",
-            "phase_deg",
-            "unit",
-        ],
-    );
+    let mut t = Table::new(header(&extra), &RAO_COLUMNS);
     let table: Vec<_> = omegas.iter().map(|&w| model.evaluate(w, v, beta)).collect();
     for r in &responses {
         let x = r.point.map_or(0.0, |i| ship.points[i].x);
@@ -183,6 +172,17 @@ pub fn rao(a: &RaoArgs) -> Result<String> {
     }
     t.render(a.format)
 }
+
+/// Column names of `rao` output (after any prefix).
+pub const RAO_COLUMNS: [&str; 7] = [
+    "omega_rad_s",
+    "omega_e_rad_s",
+    "quantity",
+    "point",
+    "amplitude",
+    "phase_deg",
+    "unit",
+];
 
 /// The `rao` columns from `omega_rad_s` on for one response at one frequency; `x` is the
 /// response's point x [m]. Fails on a non-finite value rather than printing NaN.
