@@ -116,10 +116,7 @@ impl Assessment {
     }
 
     /// Runs the statistics: `rows[i][j]` for speed i and heading j.
-    pub fn compute(
-        &self,
-        progress: impl FnMut(usize, usize),
-    ) -> Result<(Vec<Vec<Vec<StatRow>>>, ShortTerm)> {
+    pub fn compute(&self, progress: impl FnMut(usize, usize)) -> Result<Vec<Vec<Vec<StatRow>>>> {
         let points: Vec<usize> = (0..self.ship.points.len()).collect();
         let st = ShortTerm::new(
             &self.ship,
@@ -138,7 +135,7 @@ impl Assessment {
                     .collect::<searisk::Result<Vec<_>>>()
             })
             .collect::<searisk::Result<Vec<_>>>()?;
-        Ok((rows, st))
+        Ok(rows)
     }
 }
 
@@ -171,7 +168,7 @@ pub fn run(a: &AssessArgs) -> Result<String> {
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
     bar.set_message("statistics");
-    let (rows, _) = cfg.compute(|done, total| {
+    let rows = cfg.compute(|done, total| {
         bar.set_length(total as u64);
         bar.set_position(done as u64);
     })?;

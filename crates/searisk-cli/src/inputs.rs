@@ -17,6 +17,14 @@ pub fn load_ship(path: &Path) -> Result<Ship> {
     Ship::from_toml(&text).with_context(|| format!("in ship file {}", path.display()))
 }
 
+/// The numbers of a colon-separated argument such as `0.05:4.0`.
+fn colon_numbers(s: &str) -> std::result::Result<Vec<f64>, String> {
+    s.split(':')
+        .map(|p| p.trim().parse::<f64>())
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|e| format!("`{s}`: {e}"))
+}
+
 /// `A:B:STEP` frequency grid [rad/s].
 #[derive(Debug, Clone, PartialEq)]
 pub struct OmegaSteps {
@@ -31,11 +39,7 @@ pub struct OmegaSteps {
 impl FromStr for OmegaSteps {
     type Err = String;
     fn from_str(s: &str) -> std::result::Result<Self, String> {
-        let v: Vec<f64> = s
-            .split(':')
-            .map(|p| p.trim().parse::<f64>())
-            .collect::<std::result::Result<_, _>>()
-            .map_err(|e| format!("`{s}`: {e}"))?;
+        let v = colon_numbers(s)?;
         let [lo, hi, step] = v[..] else {
             return Err(format!("`{s}`: expected A:B:STEP in rad/s"));
         };
@@ -71,11 +75,7 @@ pub struct OmegaRange {
 impl FromStr for OmegaRange {
     type Err = String;
     fn from_str(s: &str) -> std::result::Result<Self, String> {
-        let v: Vec<f64> = s
-            .split(':')
-            .map(|p| p.trim().parse::<f64>())
-            .collect::<std::result::Result<_, _>>()
-            .map_err(|e| format!("`{s}`: {e}"))?;
+        let v = colon_numbers(s)?;
         let [lo, hi] = v[..] else {
             return Err(format!("`{s}`: expected A:B in rad/s"));
         };

@@ -1,6 +1,7 @@
 //! SVG plots: RAO curves and polar diagrams (plotters, SVG backend; no fonts needed).
 
 use anyhow::{anyhow, Result};
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 /// One line on a chart.
@@ -34,6 +35,22 @@ const COLOURS: [RGBColor; 6] = [
 
 fn err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
     anyhow!("plotting: {e:?}")
+}
+
+/// Draws curve number `i` in its colour and gives it a legend entry.
+fn labelled_line(
+    chart: &mut ChartContext<'_, SVGBackend<'_>, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    i: usize,
+    label: &str,
+    points: impl IntoIterator<Item = (f64, f64)>,
+) -> Result<()> {
+    let c = COLOURS[i % COLOURS.len()];
+    chart
+        .draw_series(LineSeries::new(points, c.stroke_width(2)))
+        .map_err(err)?
+        .label(label)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+    Ok(())
 }
 
 fn range(series: &[Series], f: impl Fn(&(f64, f64)) -> f64) -> (f64, f64) {
@@ -81,14 +98,7 @@ pub fn panels(title: &str, panels: &[Panel], cols: usize) -> Result<String> {
                 .draw()
                 .map_err(err)?;
             for (i, s) in p.series.iter().enumerate() {
-                let c = COLOURS[i % COLOURS.len()];
-                chart
-                    .draw_series(LineSeries::new(s.points.iter().copied(), c.stroke_width(2)))
-                    .map_err(err)?
-                    .label(s.label.as_str())
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
-                    });
+                labelled_line(&mut chart, i, &s.label, s.points.iter().copied())?;
             }
             chart
                 .configure_series_labels()
@@ -156,16 +166,9 @@ pub fn polar(title: &str, unit: &str, series: &[Series]) -> Result<String> {
                 .map_err(err)?;
         }
         for (i, s) in series.iter().enumerate() {
-            let c = COLOURS[i % COLOURS.len()];
             let mut pts: Vec<(f64, f64)> = s.points.iter().map(|&(b, v)| xy(b, v)).collect();
             pts.extend(s.points.iter().rev().map(|&(b, v)| xy(360.0 - b, v)));
-            chart
-                .draw_series(LineSeries::new(pts, c.stroke_width(2)))
-                .map_err(err)?
-                .label(s.label.as_str())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
-                });
+            labelled_line(&mut chart, i, &s.label, pts)?;
         }
         chart
             .configure_series_labels()
