@@ -14,7 +14,9 @@ use searisk::waves::spectrum::Period;
 use searisk::waves::{Spectrum, Spreading};
 use searisk::Ship;
 
-use crate::commands::{is, push_stat_rows, rao_cells, sea_header, RAO_COLUMNS, STATS_COLUMNS};
+use crate::commands::{
+    is, push_stat_rows, rao_cells, response_position, sea_header, RAO_COLUMNS, STATS_COLUMNS,
+};
 use crate::inputs::{self, OmegaRange};
 use crate::output::{format_num, header, write_atomic, Cell, Table};
 use crate::plot::{self, Panel, Series};
@@ -262,10 +264,10 @@ pub fn run(a: &AssessArgs) -> Result<String> {
             .map(|&w| model.evaluate(w, v, std::f64::consts::PI))
             .collect();
         for r in &responses {
-            let x = r.point.map_or(0.0, |p| ship.points[p].x);
+            let pos = response_position(ship, r);
             for fr in &frs {
                 let mut cells = vec![cfg.speeds_kn[i].into()];
-                cells.extend(rao_cells(ship, r, x, fr)?);
+                cells.extend(rao_cells(ship, r, &pos, fr)?);
                 rao.rows.push(cells);
             }
         }

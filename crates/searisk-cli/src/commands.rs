@@ -2,7 +2,7 @@
 //! library and back to tables.
 
 use anyhow::{ensure, Result};
-use searisk::seakeeping::{FrequencyResponse, ResponseId, ResponseModel};
+use searisk::seakeeping::{FrequencyResponse, Position, ResponseId, ResponseModel};
 use searisk::statistics::events::slamming_threshold_velocity;
 use searisk::statistics::summary::RowKind;
 use searisk::statistics::{summarize, FrequencyGrid, SeaState, ShortTerm, StatRow};
@@ -165,9 +165,9 @@ pub fn rao(a: &RaoArgs) -> Result<String> {
     let mut t = Table::new(header(&extra), &RAO_COLUMNS);
     let table: Vec<_> = omegas.iter().map(|&w| model.evaluate(w, v, beta)).collect();
     for r in &responses {
-        let x = r.point.map_or(0.0, |i| ship.points[i].x);
+        let pos = response_position(&ship, r);
         for fr in &table {
-            t.rows.push(rao_cells(&ship, r, x, fr)?);
+            t.rows.push(rao_cells(&ship, r, &pos, fr)?);
         }
     }
     t.render(a.format)
@@ -184,10 +184,21 @@ pub const RAO_COLUMNS: [&str; 7] = [
     "unit",
 ];
 
-/// The `rao` columns from `omega_rad_s` on for one response at one frequency; `x` is the
-/// response's point x [m]. Fails on a non-finite value rather than printing NaN.
-pub fn rao_cells(ship: &Ship, r: &ResponseId, x: f64, fr: &FrequencyResponse) -> Result<Vec<Cell>> {
-    let z = fr.value(r.quantity, x);
+/// Where a response is evaluated: its point, or amidships for heave, pitch, roll and VBM.
+pub fn response_position(ship: &Ship, r: &ResponseId) -> Position {
+    r.point
+        .map_or(Position::default(), |i| (&ship.points[i]).into())
+}
+
+/// The `rao` columns from `omega_rad_s` on for one response at one frequency at the
+/// response's position. Fails on a non-finite value rather than printing NaN.
+pub fn rao_cells(
+    ship: &Ship,
+    r: &ResponseId,
+    pos: &Position,
+    fr: &FrequencyResponse,
+) -> Result<Vec<Cell>> {
+    let z = fr.value(r.quantity, pos);
     ensure!(
         z.re.is_finite() && z.im.is_finite(),
         "non-finite {} at omega {}",

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 
 use anyhow::{bail, Context, Result};
-use searisk::seakeeping::{Quantity, ResponseModel};
+use searisk::seakeeping::{Position, Quantity, ResponseModel};
 use searisk::units::knots_to_ms;
 use searisk::Ship;
 
@@ -146,7 +146,7 @@ pub fn compare(csv_text: &str) -> Result<BTreeMap<(Case, String), Curve>> {
             knots_to_ms(speed as f64),
             (heading as f64).to_radians(),
         );
-        let ours = fr.value(q, x).norm() * factor;
+        let ours = fr.value(q, &Position::centreline(x)).norm() * factor;
         let c = out
             .entry((
                 Case {

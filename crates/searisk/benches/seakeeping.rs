@@ -31,14 +31,15 @@ fn benches(c: &mut Criterion) {
     let (ship, st, speeds, headings) = setup();
     let model = ResponseModel::new(&ship);
     let omegas: Vec<f64> = (0..200).map(|i| 0.05 + i as f64 * 0.02).collect();
-    let mut out = vec![Complex64::default(); omegas.len() * 7];
-    let x = ship.points[ship.point_index("FP").unwrap()].x;
+    let n = Quantity::ALL.len();
+    let mut out = vec![Complex64::default(); omegas.len() * n];
+    let fp = searisk::seakeeping::Position::from(&ship.points[ship.point_index("FP").unwrap()]);
     c.bench_function("rao_curve_200", |b| {
         b.iter(|| {
             for (i, &w) in omegas.iter().enumerate() {
                 let fr = model.evaluate(w, black_box(20.0), std::f64::consts::PI);
                 for (j, q) in Quantity::ALL.iter().enumerate() {
-                    out[i * 7 + j] = fr.value(*q, x);
+                    out[i * n + j] = fr.value(*q, &fp);
                 }
             }
             black_box(&out);

@@ -31,6 +31,7 @@
 use serde::Deserialize;
 
 use crate::error::{require_in, require_positive, Error, Result};
+use crate::seakeeping::roll::{RollHull, RollModel, RollOptions, RollSpec};
 use crate::units::{froude_number, knots_to_ms, GRAVITY, RHO_SEAWATER};
 
 /// The `[ship]` table as written in the file (units in the key names).
@@ -109,6 +110,9 @@ pub struct ShipFile {
     /// Model options.
     #[serde(default)]
     pub model: ModelSpec,
+    /// Roll options (`[roll]` table, optional).
+    #[serde(default)]
+    pub roll: RollSpec,
     /// Named points.
     #[serde(default)]
     pub point: Vec<PointSpec>,
@@ -185,6 +189,8 @@ pub struct Ship {
     pub g: f64,
     /// Smith correction factor option.
     pub smith_factor: SmithFactor,
+    /// Roll options (`[roll]`): natural period, viscous and quadratic damping.
+    pub roll: RollOptions,
     /// Named points.
     pub points: Vec<Point>,
 }
@@ -441,8 +447,28 @@ impl Ship {
             rho,
             g,
             smith_factor: file.model.smith_factor.unwrap_or_default(),
+            roll: RollOptions::from_spec(&file.roll, waterplane_coefficient * breadth / draught)?,
             points,
         })
+    }
+
+    /// The closed-form roll model (closed-form.md §6) of this ship with its `[roll]` options.
+    pub fn roll_model(&self) -> RollModel {
+        RollModel::new(
+            &RollHull {
+                length: self.lpp,
+                breadth_waterline: self.breadth,
+                draught: self.draught,
+                block_coefficient: self.block_coefficient,
+                waterplane_coefficient: self.waterplane_coefficient,
+                displacement: self.displacement,
+                gm_t: self.gm_t,
+                radius_gyration: self.radius_gyration_roll,
+                rho: self.rho,
+                g: self.g,
+            },
+            &self.roll,
+        )
     }
 
     /// Displaced volume ∇ = Δ/ρ [m³].

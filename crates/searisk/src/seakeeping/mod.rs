@@ -4,13 +4,15 @@
 //! Conventions (DESIGN.md): x forward from amidships, z up, pitch θ positive bow down, heading β
 //! 180° head seas, 0° following seas. A response is Re{a Φ e^{i|ϖ|t}} with the wave elevation at
 //! amidships a cos |ϖ|t; transfer functions are complex amplitudes per metre of wave amplitude.
-//! Vertical responses depend on β only through cos β, so they are port/starboard symmetric.
+//! Vertical responses on the centreline depend on β only through cos β, so they are
+//! port/starboard symmetric; roll (closed-form.md §6) changes sign with sin β.
 
 pub mod bending;
 pub mod encounter;
 pub mod points;
 pub mod response;
+pub mod roll;
 pub mod vertical;
 
 pub use encounter::Kinematics;
-pub use response::{FrequencyResponse, Quantity, ResponseId, ResponseModel};
+pub use response::{FrequencyResponse, Position, Quantity, ResponseId, ResponseModel};

@@ -1,11 +1,16 @@
-//! The response model: every vertical-plane transfer function of a ship at one frequency, and
-//! the names (`Quantity`) the command line and the statistics use for them.
+//! The response model: every transfer function of a ship at one frequency (vertical plane and
+//! decoupled roll), and the names (`Quantity`) the command line and the statistics use for them.
+//!
+//! Points off the centreline (y ≠ 0) add the roll contribution yφ to their vertical motion (and
+//! so to acceleration and relative motion), and see the incident wave with its transverse
+//! phase, ζ(x, y) = e^{−iσk(x cos β + y sin β)}.
 
 use num_complex::Complex64;
 
 use super::bending::{block_coefficient_factor, midship_moment, speed_factor};
 use super::encounter::Kinematics;
 use super::points::{at_point, PointTransfer};
+use super::roll::RollModel;
 use super::vertical::{BoxHull, VerticalTransfer};
 use crate::ship::Ship;
 
@@ -16,10 +21,15 @@ pub enum Quantity {
     Heave,
     /// Pitch, bow down positive [rad/m].
     Pitch,
+    /// Roll, starboard down positive [rad/m] (decoupled, closed-form.md §6).
+    Roll,
     /// Vertical motion at a point [m/m].
     VerticalMotion,
     /// Vertical acceleration at a point [m/s² per m].
     VerticalAcceleration,
+    /// Lateral specific force along the deck's y axis at a point [m/s² per m]: gravity
+    /// component gφ plus the roll-acceleration lever (z − z_G)ϖ²φ (sway and yaw neglected).
+    LateralAcceleration,
     /// Relative motion at a point [m/m].
     RelativeMotion,
     /// Relative velocity at a point [m/s per m].
@@ -30,11 +40,13 @@ pub enum Quantity {
 
 impl Quantity {
     /// All quantities, in output order.
-    pub const ALL: [Quantity; 7] = [
+    pub const ALL: [Quantity; 9] = [
         Quantity::Heave,
         Quantity::Pitch,
+        Quantity::Roll,
         Quantity::VerticalMotion,
         Quantity::VerticalAcceleration,
+        Quantity::LateralAcceleration,
         Quantity::RelativeMotion,
         Quantity::RelativeVelocity,
         Quantity::Vbm,
@@ -45,6 +57,8 @@ impl Quantity {
         match self {
             Quantity::Heave => "heave",
             Quantity::Pitch => "pitch",
+            Quantity::Roll => "roll",
+            Quantity::LateralAcceleration => "lateral_acceleration",
             Quantity::VerticalMotion => "vertical_motion",
             Quantity::VerticalAcceleration => "vertical_acceleration",
             Quantity::RelativeMotion => "relative_motion",
@@ -57,8 +71,8 @@ impl Quantity {
     pub fn rao_unit(&self) -> &'static str {
         match self {
             Quantity::Heave | Quantity::VerticalMotion | Quantity::RelativeMotion => "m/m",
-            Quantity::Pitch => "rad/m",
-            Quantity::VerticalAcceleration => "m/s2/m",
+            Quantity::Pitch | Quantity::Roll => "rad/m",
+            Quantity::VerticalAcceleration | Quantity::LateralAcceleration => "m/s2/m",
             Quantity::RelativeVelocity => "m/s/m",
             Quantity::Vbm => "N.m/m",
         }
@@ -68,8 +82,8 @@ impl Quantity {
     pub fn unit(&self) -> &'static str {
         match self {
             Quantity::Heave | Quantity::VerticalMotion | Quantity::RelativeMotion => "m",
-            Quantity::Pitch => "rad",
-            Quantity::VerticalAcceleration => "m/s2",
+            Quantity::Pitch | Quantity::Roll => "rad",
+            Quantity::VerticalAcceleration | Quantity::LateralAcceleration => "m/s2",
             Quantity::RelativeVelocity => "m/s",
             Quantity::Vbm => "N.m",
         }
@@ -77,7 +91,23 @@ impl Quantity {
 
     /// Whether the quantity is evaluated at a named point.
     pub fn at_point(&self) -> bool {
-        !matches!(self, Quantity::Heave | Quantity::Pitch | Quantity::Vbm)
+        !matches!(
+            self,
+            Quantity::Heave | Quantity::Pitch | Quantity::Roll | Quantity::Vbm
+        )
+    }
+
+    /// Whether |Φ| differs between headings β and 360° − β at a point `y` off the centreline
+    /// (vertical responses there carry yφ, and φ changes sign with sin β).
+    pub fn side_dependent(&self, y: f64) -> bool {
+        y != 0.0
+            && matches!(
+                self,
+                Quantity::VerticalMotion
+                    | Quantity::VerticalAcceleration
+                    | Quantity::RelativeMotion
+                    | Quantity::RelativeVelocity
+            )
     }
 }
 
@@ -86,7 +116,7 @@ impl Quantity {
 pub struct ResponseId {
     /// The quantity.
     pub quantity: Quantity,
-    /// The point index for point quantities, `None` for heave, pitch and VBM.
+    /// The point index for point quantities, `None` for heave, pitch, roll and VBM.
     pub point: Option<usize>,
 }
 
@@ -94,7 +124,7 @@ impl ResponseId {
     /// The standard set: heave, pitch, then each point quantity at every point of `points`
     /// (indices into [`Ship::points`]), then VBM, in [`Quantity::ALL`] order.
     pub fn standard_set(points: &[usize]) -> Vec<ResponseId> {
-        let mut v = Vec::with_capacity(3 + 4 * points.len());
+        let mut v = Vec::with_capacity(4 + 5 * points.len());
         for quantity in Quantity::ALL {
             if quantity.at_point() {
                 v.extend(points.iter().map(|&i| ResponseId {
@@ -112,6 +142,34 @@ impl ResponseId {
     }
 }
 
+/// A position in ship axes [m]: x forward from amidships, y to port, z up from the waterline.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Position {
+    /// x [m].
+    pub x: f64,
+    /// y [m].
+    pub y: f64,
+    /// z [m].
+    pub z: f64,
+}
+
+impl Position {
+    /// A point on the centreline at the waterline.
+    pub fn centreline(x: f64) -> Self {
+        Position { x, y: 0.0, z: 0.0 }
+    }
+}
+
+impl From<&crate::ship::Point> for Position {
+    fn from(p: &crate::ship::Point) -> Self {
+        Position {
+            x: p.x,
+            y: p.y,
+            z: p.z,
+        }
+    }
+}
+
 /// All transfer functions at one wave frequency, speed and heading (no allocation).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FrequencyResponse {
@@ -119,27 +177,62 @@ pub struct FrequencyResponse {
     pub kin: Kinematics,
     /// Heave and pitch.
     pub vertical: VerticalTransfer,
+    /// Roll [rad/m], starboard down positive.
+    pub roll: Complex64,
     /// Midship bending moment [N·m/m], positive hogging.
     pub vbm: Complex64,
+    /// sin β of the heading.
+    pub sin_beta: f64,
+    /// g [m/s²].
+    pub g: f64,
+    /// Height of the roll axis (the centre of gravity) above the waterline [m].
+    pub roll_axis_z: f64,
 }
 
 impl FrequencyResponse {
-    /// Point responses at x [m] from amidships.
+    /// Point responses on the centreline at x [m] from amidships.
     pub fn at(&self, x: f64) -> PointTransfer {
         at_point(&self.kin, &self.vertical, x)
     }
 
-    /// The complex transfer function of one response; `x` is the point's x [m] (ignored for
-    /// heave, pitch and VBM).
-    pub fn value(&self, quantity: Quantity, x: f64) -> Complex64 {
+    /// Point responses at a position, with the roll contribution yφ and the transverse wave
+    /// phase off the centreline.
+    pub fn at_position(&self, p: &Position) -> PointTransfer {
+        let c = self.at(p.x);
+        if p.y == 0.0 {
+            return c;
+        }
+        let motion = c.motion + self.roll * p.y;
+        let we = self.kin.abs_omega_e();
+        let phase = -self.kin.sigma * self.kin.k * (p.x * self.kin.cos_beta + p.y * self.sin_beta);
+        let relative_motion = motion - Complex64::from_polar(1.0, phase);
+        PointTransfer {
+            motion,
+            acceleration: -motion * (we * we),
+            relative_motion,
+            relative_velocity: Complex64::new(0.0, we) * relative_motion,
+        }
+    }
+
+    /// Lateral specific force along the deck at height z [m]: (g + (z − z_G)ϖ²)φ [m/s² per m].
+    pub fn lateral_acceleration(&self, z: f64) -> Complex64 {
+        let we = self.kin.abs_omega_e();
+        self.roll * (self.g + (z - self.roll_axis_z) * we * we)
+    }
+
+    /// The complex transfer function of one response at position `p` (ignored for heave,
+    /// pitch, roll and VBM).
+    pub fn value(&self, quantity: Quantity, p: &Position) -> Complex64 {
         match quantity {
             Quantity::Heave => self.vertical.heave,
             Quantity::Pitch => self.vertical.pitch,
+            Quantity::Roll => self.roll,
             Quantity::Vbm => self.vbm,
-            Quantity::VerticalMotion => self.at(x).motion,
-            Quantity::VerticalAcceleration => self.at(x).acceleration,
-            Quantity::RelativeMotion => self.at(x).relative_motion,
-            Quantity::RelativeVelocity => self.at(x).relative_velocity,
+            Quantity::LateralAcceleration => self.lateral_acceleration(p.z),
+            Quantity::VerticalMotion => self.at_position(p).motion,
+            Quantity::VerticalAcceleration => self.at_position(p).acceleration,
+            Quantity::RelativeMotion => self.at_position(p).relative_motion,
+            Quantity::RelativeVelocity => self.at_position(p).relative_velocity,
         }
     }
 }
@@ -148,6 +241,8 @@ impl FrequencyResponse {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ResponseModel {
     hull: BoxHull,
+    roll: RollModel,
+    roll_axis_z: f64,
     g: f64,
     rho_g_b_l2: f64,
     f_c: f64,
@@ -163,6 +258,8 @@ impl ResponseModel {
                 draught: ship.draught,
                 smith: ship.smith_factor,
             },
+            roll: ship.roll_model(),
+            roll_axis_z: ship.kg - ship.draught,
             g: ship.g,
             rho_g_b_l2: ship.rho * ship.g * ship.breadth * ship.lpp * ship.lpp,
             f_c: block_coefficient_factor(ship.block_coefficient),
@@ -174,9 +271,33 @@ impl ResponseModel {
         &self.hull
     }
 
+    /// Gravity g [m/s²].
+    pub fn g(&self) -> f64 {
+        self.g
+    }
+
+    /// The roll model.
+    pub fn roll(&self) -> &RollModel {
+        &self.roll
+    }
+
     /// All transfer functions at wave frequency ω [rad/s], speed V [m/s] and heading β [rad].
     pub fn evaluate(&self, omega: f64, speed: f64, beta: f64) -> FrequencyResponse {
+        self.evaluate_damped(omega, speed, beta, 0.0)
+    }
+
+    /// As [`ResponseModel::evaluate`], with `extra_roll_damping` [N·m·s/rad] added to the roll
+    /// damping (the linearised quadratic part in a given sea state).
+    pub fn evaluate_damped(
+        &self,
+        omega: f64,
+        speed: f64,
+        beta: f64,
+        extra_roll_damping: f64,
+    ) -> FrequencyResponse {
         let kin = Kinematics::new(omega, speed, beta, self.g);
+        let sin_beta = beta.sin();
+        let roll = self.roll.transfer(&kin, sin_beta, extra_roll_damping);
         let vertical = self.hull.transfer(&kin);
         let froude = speed / (self.g * self.hull.length).sqrt();
         let vbm = midship_moment(
@@ -187,7 +308,15 @@ impl ResponseModel {
             self.rho_g_b_l2,
             speed_factor(froude) * self.f_c,
         );
-        FrequencyResponse { kin, vertical, vbm }
+        FrequencyResponse {
+            kin,
+            vertical,
+            roll,
+            vbm,
+            sin_beta,
+            g: self.g,
+            roll_axis_z: self.roll_axis_z,
+        }
     }
 }
 
@@ -205,11 +334,20 @@ mod tests {
             for w in [0.2, 0.6, 1.0, 1.5, 3.0] {
                 let a = m.evaluate(w, 15.0, f64::to_radians(b));
                 let c = m.evaluate(w, 15.0, f64::to_radians(360.0 - b));
+                let p = Position {
+                    x: 44.0,
+                    y: 0.0,
+                    z: 8.0,
+                };
                 for q in Quantity::ALL {
-                    assert!(
-                        (a.value(q, 44.0) - c.value(q, 44.0)).norm()
-                            <= 1e-9 * (1.0 + a.value(q, 44.0).norm())
-                    );
+                    // Roll changes sign with sin β; magnitudes are the same on both sides.
+                    let (za, zc) = (a.value(q, &p), c.value(q, &p));
+                    let same = if matches!(q, Quantity::Roll | Quantity::LateralAcceleration) {
+                        (za + zc).norm()
+                    } else {
+                        (za - zc).norm()
+                    };
+                    assert!(same <= 1e-9 * (1.0 + za.norm()), "{q:?} β {b} ω {w}");
                 }
             }
         }
@@ -230,7 +368,7 @@ mod tests {
                     let r = m.evaluate(w, v, b);
                     for q in Quantity::ALL {
                         for x in [-44.0, 0.0, 44.0] {
-                            let z = r.value(q, x);
+                            let z = r.value(q, &Position { x, y: 5.0, z: 10.0 });
                             assert!(
                                 z.re.is_finite() && z.im.is_finite(),
                                 "{q:?} ω {w} V {v} β {b}"

@@ -8,7 +8,7 @@
 use std::collections::HashMap;
 
 use crate::error::Result;
-use crate::seakeeping::{ResponseId, ResponseModel};
+use crate::seakeeping::{Position, Quantity, ResponseId, ResponseModel};
 use crate::ship::Ship;
 use crate::waves::{Spectrum, Spreading};
 
@@ -106,14 +106,20 @@ pub struct ShortTerm {
     /// S(ω_i)·W_i [m²].
     spectral_weight: Vec<f64>,
     responses: Vec<ResponseId>,
-    xs: Vec<f64>,
+    positions: Vec<Position>,
     directions: Vec<(f64, f64)>,
+    /// Whether every response is the same at β and 360° − β (so directions can be folded).
+    side_symmetric: bool,
 }
 
-/// Folds a relative heading [rad] onto [0, π]: vertical responses depend on cos β only.
-fn fold(beta: f64) -> f64 {
+/// Relative tolerance on the equivalent roll damping of the stochastic linearisation.
+const LINEARISATION_TOLERANCE: f64 = 1e-6;
+
+/// Folds a relative heading [rad] onto [0, π] when responses depend on it through cos β and
+/// |sin β| only (`symmetric`), otherwise onto [0, 2π).
+fn fold(beta: f64, symmetric: bool) -> f64 {
     let b = beta.rem_euclid(2.0 * std::f64::consts::PI);
-    if b > std::f64::consts::PI {
+    if symmetric && b > std::f64::consts::PI {
         2.0 * std::f64::consts::PI - b
     } else {
         b
@@ -134,17 +140,25 @@ impl ShortTerm {
             .zip(grid.weight())
             .map(|(&w, &c)| c * sea.spectrum.density(w))
             .collect();
-        let xs = responses
+        let positions: Vec<Position> = responses
             .iter()
-            .map(|r| r.point.map_or(0.0, |i| ship.points[i].x))
+            .map(|r| {
+                r.point
+                    .map_or(Position::default(), |i| (&ship.points[i]).into())
+            })
             .collect();
+        let side_symmetric = responses
+            .iter()
+            .zip(&positions)
+            .all(|(r, p)| !r.quantity.side_dependent(p.y));
         Ok(ShortTerm {
             model: ResponseModel::new(ship),
             grid,
             spectral_weight,
             responses,
-            xs,
+            positions,
             directions: sea.direction_weights(),
+            side_symmetric,
         })
     }
 
@@ -159,17 +173,31 @@ impl ShortTerm {
     }
 
     /// Long-crested moments at speed V [m/s] and relative heading β [rad], written to `out`
-    /// (one per response; `out` is zeroed first). Allocation-free.
-    pub fn long_crested_into(&self, speed: f64, beta: f64, out: &mut [Moments]) {
+    /// (one per response; `out` is zeroed first), with `extra_roll_damping` [N·m·s/rad] added
+    /// to the roll damping. Allocation-free.
+    pub fn long_crested_into(
+        &self,
+        speed: f64,
+        beta: f64,
+        extra_roll_damping: f64,
+        out: &mut [Moments],
+    ) {
         out.iter_mut().for_each(|m| *m = Moments::default());
         for (&omega, &sw) in self.grid.omega().iter().zip(&self.spectral_weight) {
             if sw == 0.0 {
                 continue;
             }
-            let fr = self.model.evaluate(omega, speed, beta);
+            let fr = self
+                .model
+                .evaluate_damped(omega, speed, beta, extra_roll_damping);
             let we2 = fr.kin.omega_e * fr.kin.omega_e;
-            for ((r, &x), m) in self.responses.iter().zip(&self.xs).zip(out.iter_mut()) {
-                let p = fr.value(r.quantity, x).norm_sqr() * sw;
+            for ((r, pos), m) in self
+                .responses
+                .iter()
+                .zip(&self.positions)
+                .zip(out.iter_mut())
+            {
+                let p = fr.value(r.quantity, pos).norm_sqr() * sw;
                 m.m0 += p;
                 m.m2 += p * we2;
                 m.m4 += p * we2 * we2;
@@ -177,13 +205,93 @@ impl ShortTerm {
         }
     }
 
+    /// Roll-rate variance σ²_φ̇ = m₂ of roll [rad²/s²] at speed V and heading ν in this sea,
+    /// with `extra` linear roll damping.
+    fn roll_rate_variance(&self, speed: f64, nu: f64, extra: f64) -> f64 {
+        let roll = self.model.roll();
+        let mut m2 = 0.0;
+        for &(mu, w) in &self.directions {
+            let beta = nu - mu;
+            let sin_beta = beta.sin();
+            for (&omega, &sw) in self.grid.omega().iter().zip(&self.spectral_weight) {
+                if sw == 0.0 {
+                    continue;
+                }
+                let kin = crate::seakeeping::Kinematics::new(omega, speed, beta, self.model.g());
+                let we2 = kin.omega_e * kin.omega_e;
+                m2 += w * sw * we2 * roll.transfer(&kin, sin_beta, extra).norm_sqr();
+            }
+        }
+        m2
+    }
+
+    /// The linearised quadratic roll damping B_eq − B₁ = √(8/π)·σ_φ̇·B₂ [N·m·s/rad] at speed V
+    /// [m/s] and heading ν [rad] in this sea (stochastic linearisation, e.g. Roberts & Spanos
+    /// 1990), solved as a fixed point: x = √(8/π)B₂σ_φ̇(x). σ_φ̇ decreases with x, so the root is
+    /// bracketed by [0, √(8/π)B₂σ_φ̇(0)] and found by bisection with the Illinois rule to
+    /// [`LINEARISATION_TOLERANCE`]. Zero when the ship has no quadratic damping.
+    pub fn equivalent_roll_damping(&self, speed: f64, nu: f64) -> f64 {
+        let b2 = self.model.roll().quadratic_damping();
+        if b2 == 0.0 {
+            return 0.0;
+        }
+        let c = (8.0 / std::f64::consts::PI).sqrt() * b2;
+        let g = |x: f64| x - c * self.roll_rate_variance(speed, nu, x).sqrt();
+        let (mut lo, mut hi) = (0.0, c * self.roll_rate_variance(speed, nu, 0.0).sqrt());
+        if hi == 0.0 {
+            return 0.0;
+        }
+        let (mut glo, mut ghi) = (g(lo), g(hi));
+        let mut side = 0;
+        for _ in 0..100 {
+            let x = (lo * ghi - hi * glo) / (ghi - glo);
+            let gx = g(x);
+            if gx.abs() <= LINEARISATION_TOLERANCE * x.max(f64::MIN_POSITIVE) || gx == 0.0 {
+                return x;
+            }
+            if gx < 0.0 {
+                lo = x;
+                glo = gx;
+                if side == -1 {
+                    ghi *= 0.5;
+                }
+                side = -1;
+            } else {
+                hi = x;
+                ghi = gx;
+                if side == 1 {
+                    glo *= 0.5;
+                }
+                side = 1;
+            }
+            if (hi - lo) <= LINEARISATION_TOLERANCE * hi {
+                break;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+
+    /// Whether any response involves roll (and so the quadratic-damping linearisation).
+    fn needs_roll(&self) -> bool {
+        self.responses.iter().zip(&self.positions).any(|(r, p)| {
+            matches!(r.quantity, Quantity::Roll | Quantity::LateralAcceleration)
+                || r.quantity.side_dependent(p.y)
+        })
+    }
+
     /// Moments at speed V [m/s] with the ship at ν [rad] to the main wave direction, summed over
-    /// the sea state's spreading directions (β = ν − μ).
+    /// the sea state's spreading directions (β = ν − μ). With quadratic roll damping the
+    /// equivalent damping is solved for this speed, heading and sea first.
     pub fn moments(&self, speed: f64, nu: f64) -> Vec<Moments> {
+        let extra = if self.needs_roll() {
+            self.equivalent_roll_damping(speed, nu)
+        } else {
+            0.0
+        };
         let mut total = vec![Moments::default(); self.responses.len()];
         let mut one = total.clone();
         for &(mu, w) in &self.directions {
-            self.long_crested_into(speed, nu - mu, &mut one);
+            self.long_crested_into(speed, nu - mu, extra, &mut one);
             for (t, o) in total.iter_mut().zip(&one) {
                 t.add_scaled(o, w);
             }
@@ -196,19 +304,39 @@ impl ShortTerm {
     /// Responses depend on the relative direction only through cos β, so each distinct folded
     /// direction ν − μ is computed once per speed and the spreading weights combine them
     /// (exactly the sum [`ShortTerm::moments`] computes). `progress` is called once per
-    /// direction computed.
+    /// direction computed. With quadratic roll damping the linearised damping differs per
+    /// heading, so each heading is computed on its own ([`ShortTerm::moments`]).
     pub fn moments_grid(
         &self,
         speeds: &[f64],
         headings: &[f64],
         mut progress: impl FnMut(usize, usize),
     ) -> Vec<Vec<Vec<Moments>>> {
-        let key = |b: f64| (fold(b) * 1e9).round() as i64;
+        if self.needs_roll() && self.model.roll().quadratic_damping() > 0.0 {
+            let total = speeds.len() * headings.len();
+            let mut done = 0;
+            return speeds
+                .iter()
+                .map(|&v| {
+                    headings
+                        .iter()
+                        .map(|&nu| {
+                            let m = self.moments(v, nu);
+                            done += 1;
+                            progress(done, total);
+                            m
+                        })
+                        .collect()
+                })
+                .collect();
+        }
+        let sym = self.side_symmetric;
+        let key = |b: f64| (fold(b, sym) * 1e9).round() as i64;
         let mut unique: Vec<f64> = Vec::new();
         let mut index: HashMap<i64, usize> = HashMap::new();
         for &nu in headings {
             for &(mu, _) in &self.directions {
-                let b = fold(nu - mu);
+                let b = fold(nu - mu, sym);
                 index.entry(key(b)).or_insert_with(|| {
                     unique.push(b);
                     unique.len() - 1
@@ -224,7 +352,7 @@ impl ShortTerm {
                     .iter()
                     .map(|&b| {
                         let mut m = vec![Moments::default(); self.responses.len()];
-                        self.long_crested_into(v, b, &mut m);
+                        self.long_crested_into(v, b, 0.0, &mut m);
                         done += 1;
                         progress(done, total);
                         m
@@ -420,7 +548,7 @@ mod tests {
             (PI + 0.2, PI - 0.2),
             (2.0 * PI + 0.3, 0.3),
         ] {
-            assert!((fold(b) - f).abs() < 1e-12);
+            assert!((fold(b, true) - f).abs() < 1e-12);
         }
     }
 }
