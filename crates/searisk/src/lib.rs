@@ -28,6 +28,7 @@
 //! assert!(heave > 0.0 && heave < 2.0);
 //! ```
 
+pub mod criteria;
 pub mod error;
 pub(crate) mod numerics;
 pub mod seakeeping;

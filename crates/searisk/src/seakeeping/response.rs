@@ -12,6 +12,7 @@ use super::encounter::Kinematics;
 use super::points::{at_point, PointTransfer};
 use super::roll::RollModel;
 use super::vertical::{BoxHull, VerticalTransfer};
+use crate::criteria::Weighting;
 use crate::ship::Ship;
 
 /// A response quantity. The names are fixed: users and other tools rely on them.
@@ -30,6 +31,12 @@ pub enum Quantity {
     /// Lateral specific force along the deck's y axis at a point [m/s² per m]: gravity
     /// component gφ plus the roll-acceleration lever (z − z_G)ϖ²φ (sway and yaw neglected).
     LateralAcceleration,
+    /// Longitudinal specific force along the deck's x axis at a point [m/s² per m]:
+    /// −(g + (z − z_G)ϖ²)θ (surge neglected). For longitudinal tipping.
+    LongitudinalAcceleration,
+    /// Vertical acceleration at a point weighted by ISO 2631-1 W_f at f = |ϖ|/2π [m/s² per m]:
+    /// the motion-sickness acceleration of the MSDV.
+    VerticalAccelerationWf,
     /// Relative motion at a point [m/m].
     RelativeMotion,
     /// Relative velocity at a point [m/s per m].
@@ -52,6 +59,21 @@ impl Quantity {
         Quantity::Vbm,
     ];
 
+    /// Quantities used by criteria but not in the standard output set.
+    pub const CRITERIA_ONLY: [Quantity; 2] = [
+        Quantity::LongitudinalAcceleration,
+        Quantity::VerticalAccelerationWf,
+    ];
+
+    /// The quantity with this output name, from [`Quantity::ALL`] and
+    /// [`Quantity::CRITERIA_ONLY`].
+    pub fn from_name(name: &str) -> Option<Quantity> {
+        Quantity::ALL
+            .into_iter()
+            .chain(Quantity::CRITERIA_ONLY)
+            .find(|q| q.name() == name)
+    }
+
     /// The fixed output name (`heave`, `vertical_acceleration`, …).
     pub fn name(&self) -> &'static str {
         match self {
@@ -59,6 +81,8 @@ impl Quantity {
             Quantity::Pitch => "pitch",
             Quantity::Roll => "roll",
             Quantity::LateralAcceleration => "lateral_acceleration",
+            Quantity::LongitudinalAcceleration => "longitudinal_acceleration",
+            Quantity::VerticalAccelerationWf => "vertical_acceleration_wf",
             Quantity::VerticalMotion => "vertical_motion",
             Quantity::VerticalAcceleration => "vertical_acceleration",
             Quantity::RelativeMotion => "relative_motion",
@@ -72,7 +96,10 @@ impl Quantity {
         match self {
             Quantity::Heave | Quantity::VerticalMotion | Quantity::RelativeMotion => "m/m",
             Quantity::Pitch | Quantity::Roll => "rad/m",
-            Quantity::VerticalAcceleration | Quantity::LateralAcceleration => "m/s2/m",
+            Quantity::VerticalAcceleration
+            | Quantity::LateralAcceleration
+            | Quantity::LongitudinalAcceleration
+            | Quantity::VerticalAccelerationWf => "m/s2/m",
             Quantity::RelativeVelocity => "m/s/m",
             Quantity::Vbm => "N.m/m",
         }
@@ -83,7 +110,10 @@ impl Quantity {
         match self {
             Quantity::Heave | Quantity::VerticalMotion | Quantity::RelativeMotion => "m",
             Quantity::Pitch | Quantity::Roll => "rad",
-            Quantity::VerticalAcceleration | Quantity::LateralAcceleration => "m/s2",
+            Quantity::VerticalAcceleration
+            | Quantity::LateralAcceleration
+            | Quantity::LongitudinalAcceleration
+            | Quantity::VerticalAccelerationWf => "m/s2",
             Quantity::RelativeVelocity => "m/s",
             Quantity::Vbm => "N.m",
         }
@@ -105,6 +135,7 @@ impl Quantity {
                 self,
                 Quantity::VerticalMotion
                     | Quantity::VerticalAcceleration
+                    | Quantity::VerticalAccelerationWf
                     | Quantity::RelativeMotion
                     | Quantity::RelativeVelocity
             )
@@ -229,6 +260,14 @@ impl FrequencyResponse {
             Quantity::Roll => self.roll,
             Quantity::Vbm => self.vbm,
             Quantity::LateralAcceleration => self.lateral_acceleration(p.z),
+            Quantity::LongitudinalAcceleration => {
+                let we = self.kin.abs_omega_e();
+                -self.vertical.pitch * (self.g + (p.z - self.roll_axis_z) * we * we)
+            }
+            Quantity::VerticalAccelerationWf => {
+                let f = self.kin.abs_omega_e() / (2.0 * std::f64::consts::PI);
+                self.at_position(p).acceleration * Weighting::Wf.response(f)
+            }
             Quantity::VerticalMotion => self.at_position(p).motion,
             Quantity::VerticalAcceleration => self.at_position(p).acceleration,
             Quantity::RelativeMotion => self.at_position(p).relative_motion,
