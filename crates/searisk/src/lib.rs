@@ -1,7 +1,8 @@
 //! # searisk
 //!
 //! Early-design seakeeping risk for ships: closed-form motions and loads (Jensen, Mansour &
-//! Olsen 2004), sea-state statistics, extremes and event rates, after the EU project
+//! Olsen 2004), decoupled roll, sea-state statistics, extremes and event rates, human-response
+//! criteria and operability, after the EU project
 //! "Safety at Speed" (WP2, deliverable 2.2.2/2.2.3).
 //!
 //! The library does no I/O: it takes validated plain structs and returns plain structs.
@@ -10,7 +11,7 @@
 //! - SI units inside: m, s, kg, N, rad. g = 9.81 m/s², ρ = 1025 kg/m³ unless the ship says
 //!   otherwise.
 //! - Axes: x forward from amidships, y to port, z up from the calm waterline; pitch positive bow
-//!   down (the vertical motion of a point is w − xθ).
+//!   down, roll positive starboard down (the vertical motion of a point is w − xθ + yφ).
 //! - Heading β: angle from the ship's course to the direction the waves travel; 180° head seas,
 //!   90° beam seas, 0° following seas.
 //! - Encounter frequency ϖ = ω − kV cos β = αω; it can be zero or negative in following seas.
@@ -20,11 +21,11 @@
 //!   Re{aΦe^{i|ϖ|t}} for the wave elevation a cos|ϖ|t at amidships.
 //!
 //! ```
-//! use searisk::{Ship, seakeeping::{ResponseModel, Quantity}};
+//! use searisk::{Ship, seakeeping::{Position, ResponseModel, Quantity}};
 //! let ship = Ship::from_toml(searisk::ship::SSC3_TOML).unwrap();
 //! let model = ResponseModel::new(&ship);
 //! let r = model.evaluate(0.8, 19.5, std::f64::consts::PI); // ω, V [m/s], β [rad]
-//! let heave = r.value(Quantity::Heave, 0.0).norm();          // m per m of wave amplitude
+//! let heave = r.value(Quantity::Heave, &Position::default()).norm(); // m per m of wave amplitude
 //! assert!(heave > 0.0 && heave < 2.0);
 //! ```
 
