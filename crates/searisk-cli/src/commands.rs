@@ -75,6 +75,39 @@ pub fn ship(a: &ShipArgs) -> Result<String> {
         "rad/s",
         "sqrt(g/2T), eq. 1.13",
     );
+    let roll = s.roll_model();
+    row(
+        "roll_breadth_draught_ratio",
+        s.waterplane_coefficient * s.breadth / s.draught,
+        "-",
+        "C_wp B0/T; the b44 fit holds for 3-6 (R7)",
+    );
+    row(
+        "roll_natural_period",
+        roll.natural_period(),
+        "s",
+        if s.roll.natural_period.is_some() {
+            "given in [roll]"
+        } else {
+            "2 pi sqrt((I4 + A44)/C44), A44 = 0.014 rho L (C_wp B0)^4 (R4)"
+        },
+    );
+    row(
+        "roll_damping_fraction",
+        s.roll.damping_fraction,
+        "-",
+        if s.roll.damping_given {
+            "viscous share of critical, given"
+        } else {
+            "viscous share of critical, default (R9)"
+        },
+    );
+    row(
+        "roll_critical_damping",
+        roll.critical_damping(),
+        "N.m.s/rad",
+        "2 sqrt(C44 (I4 + A44))",
+    );
     row(
         "slamming_threshold_velocity",
         slamming_threshold_velocity(s.lpp, s.g),
@@ -150,7 +183,7 @@ pub fn spectrum(a: &SpectrumArgs) -> Result<String> {
 /// `searisk rao`.
 pub fn rao(a: &RaoArgs) -> Result<String> {
     let c = &a.condition;
-    let ship = inputs::load_ship(&c.ship)?;
+    let ship = inputs::load_ship_with_roll(&c.ship, c.roll.roll_damping_fraction)?;
     let v = inputs::speed(&ship, c.speed_kn)?;
     let beta = inputs::heading(c.heading_deg)?;
     let points = inputs::point_indices(&ship, &c.points)?;
@@ -161,6 +194,7 @@ pub fn rao(a: &RaoArgs) -> Result<String> {
         format!("ship: {}; speed {} kn (Fn {:.4}); heading {} deg", ship.name, c.speed_kn, ship.froude(v), c.heading_deg),
         "vbm: amplitude of eq. 3.1 with quasi-static phase (0 = hogging in phase with the wave at amidships)".to_string(),
         "omega_e_rad_s is signed (negative: following seas faster than the waves); phases refer to |omega_e|".to_string(),
+        roll_header(&ship),
     ];
     let mut t = Table::new(header(&extra), &RAO_COLUMNS);
     let table: Vec<_> = omegas.iter().map(|&w| model.evaluate(w, v, beta)).collect();
@@ -280,7 +314,7 @@ pub const STATS_COLUMNS: [&str; 8] = [
 /// `searisk stats`.
 pub fn stats(a: &StatsArgs) -> Result<String> {
     let c = &a.condition;
-    let ship = inputs::load_ship(&c.ship)?;
+    let ship = inputs::load_ship_with_roll(&c.ship, c.roll.roll_damping_fraction)?;
     let v = inputs::speed(&ship, c.speed_kn)?;
     let beta = inputs::heading(c.heading_deg)?;
     let points = inputs::point_indices(&ship, &c.points)?;
@@ -303,12 +337,38 @@ pub fn stats(a: &StatsArgs) -> Result<String> {
         c.heading_deg
     )];
     extra.extend(sea_header(&sea, &grid, a.hours));
+    extra.push(roll_header(&ship));
+    extra.push(MSI_NOTE.to_string());
     let st = ShortTerm::new(&ship, &sea, grid, ResponseId::standard_set(&points))?;
     let moments = st.moments(v, beta);
     let rows = summarize(&ship, st.responses(), &moments, exposure)?;
     let mut t = Table::new(header(&extra), &STATS_COLUMNS);
     push_stat_rows(&mut t, &ship, &rows, &[])?;
     t.render(a.format)
+}
+
+/// What the `msi` rows are, for headers.
+pub const MSI_NOTE: &str =
+    "msi: motion sickness incidence over the exposure (McCauley et al. 1976), fraction 0-1 in \
+probability; acceleration measure = mean absolute 0.798 std, frequency = sqrt(m2/m0)/2pi";
+
+/// The header line describing the roll model and its damping.
+pub fn roll_header(ship: &Ship) -> String {
+    let m = ship.roll_model();
+    let r = &ship.roll;
+    format!(
+        "roll: decoupled closed form (R1-R9), natural period {:.2} s ({}), viscous damping {} of critical{}{}; \
+         lateral_acceleration = (g + (z - KG + T) omega_e^2) roll about the CoG: sway and yaw neglected",
+        m.natural_period(),
+        if r.natural_period.is_some() { "given" } else { "A44 = 0.014 rho L B^4" },
+        r.damping_fraction,
+        if r.damping_given { "" } else { " (default)" },
+        if r.quadratic_damping > 0.0 {
+            format!(", quadratic {} kN.m.s2 linearised per sea state", r.quadratic_damping / 1000.0)
+        } else {
+            String::new()
+        }
+    )
 }
 
 /// Whether a stats row is a given kind at a given point.

@@ -4,6 +4,7 @@ use std::path::Path;
 use std::str::FromStr;
 
 use anyhow::{Context, Result};
+use searisk::criteria::sets::{CriteriaSet, BUILTIN_SETS};
 use searisk::waves::spectrum::Period;
 use searisk::waves::{Spectrum, Spreading};
 use searisk::Ship;
@@ -15,6 +16,46 @@ pub fn load_ship(path: &Path) -> Result<Ship> {
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("reading ship file {}", path.display()))?;
     Ship::from_toml(&text).with_context(|| format!("in ship file {}", path.display()))
+}
+
+/// Reads a ship file and applies `--roll-damping-fraction` when given.
+pub fn load_ship_with_roll(path: &Path, roll_damping_fraction: Option<f64>) -> Result<Ship> {
+    let mut ship = load_ship(path)?;
+    apply_roll_damping(&mut ship, roll_damping_fraction)?;
+    Ok(ship)
+}
+
+/// Sets the viscous roll damping fraction μ from `--roll-damping-fraction` (0 to 1).
+pub fn apply_roll_damping(ship: &mut Ship, mu: Option<f64>) -> Result<()> {
+    if let Some(mu) = mu {
+        ship.roll.damping_fraction = searisk::error::require_in(
+            "--roll-damping-fraction",
+            mu,
+            0.0,
+            1.0,
+            false,
+            "of critical",
+        )?;
+        ship.roll.damping_given = true;
+    }
+    Ok(())
+}
+
+/// A criteria set: a built-in name or a TOML file.
+pub fn criteria_set(name_or_file: &str, lpp: f64) -> Result<CriteriaSet> {
+    if let Some(s) = CriteriaSet::builtin(name_or_file, lpp) {
+        return Ok(s);
+    }
+    let path = Path::new(name_or_file);
+    if !path.exists() {
+        anyhow::bail!(
+            "--set {name_or_file}: neither a built-in set ({}) nor a file",
+            BUILTIN_SETS.join(", ")
+        );
+    }
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("reading criteria set {}", path.display()))?;
+    CriteriaSet::from_toml(&text).with_context(|| format!("in criteria set {}", path.display()))
 }
 
 /// The numbers of a colon-separated argument such as `0.05:4.0`.

@@ -6,7 +6,9 @@
 
 pub mod assess;
 pub mod commands;
+pub mod criteria;
 pub mod inputs;
+pub mod operability;
 pub mod output;
 pub mod plot;
 pub mod validation;
@@ -20,9 +22,10 @@ use crate::inputs::{OmegaRange, OmegaSteps};
 use crate::output::Format;
 
 const ABOUT: &str = "Early-design seakeeping risk for ships: closed-form motions, accelerations, relative motion and \
-wave bending moment (Jensen, Mansour & Olsen 2004), short-term statistics in JONSWAP seas, extremes, slamming and \
-green water.\n\nConventions: SI units; x forward from amidships, y to port, z up from the calm waterline; pitch \
-positive bow down; heading 180 deg = head seas, 90 = beam seas, 0 = following seas.";
+wave bending moment (Jensen, Mansour & Olsen 2004), decoupled roll, short-term statistics in JONSWAP seas, \
+extremes, slamming and green water, human-response criteria (MSI, MII, NORDFORSK 1987) and operability.\n\nConventions: SI units; x forward from amidships, y to port, z up from the calm waterline; pitch \
+positive bow down; roll positive starboard down; heading 180 deg = head seas, 90 = beam seas (waves from \
+starboard), 0 = following seas.";
 
 #[derive(Parser, Debug)]
 #[command(name = "searisk", version, about = ABOUT, long_about = ABOUT)]
@@ -51,6 +54,14 @@ pub enum Command {
     /// SVG plots. With no arguments it runs the built-in SuperSeaCat 3.
     #[command(allow_negative_numbers = true)]
     Assess(assess::AssessArgs),
+    /// Check a criteria set (NORDFORSK 1987, STANAG 4154 or a TOML file) in one condition:
+    /// pass or fail per criterion with its margin.
+    #[command(allow_negative_numbers = true)]
+    Criteria(criteria::CriteriaArgs),
+    /// Limiting significant wave height over speeds × headings for a criteria set, with polar
+    /// diagrams; percentage operability over a scatter diagram.
+    #[command(allow_negative_numbers = true)]
+    Operability(operability::OperabilityArgs),
 }
 
 /// Arguments of `searisk ship`.
@@ -120,13 +131,26 @@ pub struct ConditionArgs {
     /// Ship speed [kn], 0 up to Froude number 1.0.
     #[arg(long, value_name = "V")]
     pub speed_kn: f64,
-    /// Heading β [deg]: 180 head seas, 90 beam seas, 0 following seas (0–360; port and
-    /// starboard are symmetric).
+    /// Heading β [deg]: 180 head seas, 90 beam seas (waves from starboard), 0 following seas
+    /// (0–360; vertical responses on the centreline are port/starboard symmetric, roll changes
+    /// sign).
     #[arg(long, value_name = "BETA")]
     pub heading_deg: f64,
     /// Points (names from the ship file) for point quantities; default all points.
     #[arg(long = "point", value_name = "NAME")]
     pub points: Vec<String>,
+    #[command(flatten)]
+    pub roll: RollArgs,
+}
+
+/// Roll damping override, shared by the commands that compute roll.
+#[derive(Args, Debug, Clone)]
+pub struct RollArgs {
+    /// Viscous roll damping as a fraction MU of critical, 0–1, added to the Frank-fit potential
+    /// damping (R9). Default: the ship file's [roll] damping_fraction, else 0.05 (a cautious
+    /// value from roll-decay experience; see docs/ship-file.md).
+    #[arg(long, value_name = "MU")]
+    pub roll_damping_fraction: Option<f64>,
 }
 
 /// Arguments of `searisk rao`.
@@ -181,6 +205,8 @@ pub fn run() -> ExitCode {
         Command::Rao(a) => commands::rao(a),
         Command::Stats(a) => commands::stats(a),
         Command::Assess(a) => assess::run(a),
+        Command::Criteria(a) => criteria::run(a),
+        Command::Operability(a) => operability::run(a),
     };
     match result {
         Ok(text) => {

@@ -1,6 +1,7 @@
 //! The rows a designer reads: standard deviation, zero-crossing period, most probable largest,
 //! and slamming / green-water probabilities and rates, for each response.
 
+use crate::criteria::sickness::msi_from_moments;
 use crate::error::Result;
 use crate::seakeeping::bending::hog_sag_surrogate;
 use crate::seakeeping::{Quantity, ResponseId};
@@ -23,6 +24,9 @@ pub enum RowKind {
     Slamming,
     /// Green water (7.3).
     GreenWater,
+    /// Motion sickness incidence over the exposure (McCauley et al. 1976), a fraction 0–1 in
+    /// the `probability` column.
+    Msi,
 }
 
 impl RowKind {
@@ -34,6 +38,7 @@ impl RowKind {
             RowKind::VbmSagSurrogate => "vbm_sag_surrogate",
             RowKind::Slamming => "slamming",
             RowKind::GreenWater => "green_water",
+            RowKind::Msi => "msi",
         }
     }
 
@@ -42,7 +47,7 @@ impl RowKind {
         match self {
             RowKind::Response(q) => q.unit(),
             RowKind::VbmHogSurrogate | RowKind::VbmSagSurrogate => "N.m",
-            RowKind::Slamming | RowKind::GreenWater => "1",
+            RowKind::Slamming | RowKind::GreenWater | RowKind::Msi => "1",
         }
     }
 }
@@ -67,8 +72,10 @@ pub struct StatRow {
 }
 
 /// Turns moments into rows: one per response, plus the VBM surrogate hog/sag extremes after a
-/// `vbm` row, and a slamming (where the point has a local draught) and a green-water row (where
-/// it has a freeboard) after each `relative_motion` row. `exposure` in seconds.
+/// `vbm` row, a slamming (where the point has a local draught) and a green-water row (where
+/// it has a freeboard) after each `relative_motion` row, and an `msi` row (motion sickness
+/// incidence over the exposure, [`msi_from_moments`]) after each point's
+/// `vertical_acceleration` row. `exposure` in seconds.
 pub fn summarize(
     ship: &Ship,
     responses: &[ResponseId],
@@ -105,6 +112,17 @@ pub fn summarize(
                     rate_per_hour: None,
                 });
             }
+        }
+        if r.quantity == Quantity::VerticalAcceleration && r.point.is_some() {
+            rows.push(StatRow {
+                kind: RowKind::Msi,
+                point: r.point,
+                std: None,
+                tz: None,
+                mpm: None,
+                probability: Some(msi_from_moments(m, exposure / 3600.0, ship.g)),
+                rate_per_hour: None,
+            });
         }
         if r.quantity == Quantity::RelativeMotion {
             let Some(i) = r.point else { continue };
