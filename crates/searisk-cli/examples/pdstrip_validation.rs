@@ -50,6 +50,8 @@ fn main() -> Result<()> {
         };
         let ps: Vec<Panel> = QUANTITIES
             .iter()
+            // Roll in head and following seas is numerical noise in PDStrip (1e-5 rad/m).
+            .filter(|(name, ..)| *name != "roll" || (heading != 0 && heading != 180))
             .filter_map(|(name, q, _, _)| {
                 let c = curves.get(&(case.clone(), name.to_string()))?;
                 let unit = if *name == "vbm_midship" {
@@ -94,5 +96,47 @@ fn main() -> Result<()> {
             svg.as_bytes(),
         )?;
     }
+    // Roll: the closed form with potential damping only (μ = 0), as PDStrip.
+    let roll_cases = [
+        ("box", 0, 90),
+        ("box", 0, 60),
+        ("box", 5, 90),
+        ("vhull", 5, 90),
+        ("vhull", 5, 60),
+        ("vhull", 5, 30),
+    ];
+    let ps: Vec<Panel> = roll_cases
+        .iter()
+        .filter_map(|&(hull, kn, heading)| {
+            let case = Case {
+                hull: hull.into(),
+                speed_kn: kn,
+                heading_deg: heading,
+            };
+            let c = curves.get(&(case, "roll".to_string()))?;
+            let pts = |v: &[f64]| c.omega.iter().copied().zip(v.iter().copied()).collect();
+            Some(Panel {
+                title: format!("roll, {hull} {kn} kn {heading}°"),
+                x_label: "wave frequency ω [rad/s]".into(),
+                y_label: "rad/m".into(),
+                series: vec![
+                    Series {
+                        label: "searisk (μ = 0)".into(),
+                        points: pts(&c.ours),
+                    },
+                    Series {
+                        label: "PDStrip".into(),
+                        points: pts(&c.reference),
+                    },
+                ],
+            })
+        })
+        .collect();
+    let svg = panels(
+        "Roll: searisk closed form (potential damping only) vs PDStrip",
+        &ps,
+        3,
+    )?;
+    write_atomic(&dir.join("pdstrip_roll.svg"), svg.as_bytes())?;
     Ok(())
 }

@@ -22,6 +22,8 @@ kg_m = 2.6
 gm_t_m = 5.163
 radius_gyration_pitch_m = 22.0
 radius_gyration_roll_m = 5.68
+[roll]
+damping_fraction = 0.0   # PDStrip has potential damping only
 [[point]]
 name = "FP"
 x_m = 44.0
@@ -42,6 +44,8 @@ kg_m = 6.5
 gm_t_m = 5.926
 radius_gyration_pitch_m = 24.2
 radius_gyration_roll_m = 5.68
+[roll]
+damping_fraction = 0.0   # PDStrip has potential damping only
 [[point]]
 name = "FP"
 x_m = 44.0
@@ -51,9 +55,10 @@ z_m = 0.0
 
 /// The compared quantities: PDStrip name, searisk quantity, x of the point [m], unit factor
 /// from searisk to PDStrip units.
-pub const QUANTITIES: [(&str, Quantity, f64, f64); 6] = [
+pub const QUANTITIES: [(&str, Quantity, f64, f64); 7] = [
     ("heave", Quantity::Heave, 0.0, 1.0),
     ("pitch", Quantity::Pitch, 0.0, 1.0),
+    ("roll", Quantity::Roll, 0.0, 1.0),
     ("vert_acc_cog", Quantity::VerticalAcceleration, 0.0, 1.0),
     ("vert_acc_fp", Quantity::VerticalAcceleration, 44.0, 1.0),
     ("rel_motion_fp", Quantity::RelativeMotion, 44.0, 1.0),

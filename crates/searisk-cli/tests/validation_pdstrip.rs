@@ -66,3 +66,54 @@ fn v_hull_at_low_speed_in_head_seas() {
     assert!(get("vert_acc_fp").nrms() < 0.55);
     assert!((get("vbm_midship").peak_ratio() - 1.0).abs() < 0.1);
 }
+
+#[test]
+fn roll_resonance_against_strip_theory_with_potential_damping_only() {
+    // Both with potential damping only (validation ships have μ = 0). Measured: the beam-sea
+    // resonance falls on PDStrip's within one 0.05 rad/s grid step (box 1.00/1.00, V-hull
+    // 1.10/1.05); the peak is 0.47 (box, 0 kn), 0.56 (box, 5 kn) and 1.75 (V-hull, 5 kn) of
+    // PDStrip's, because the Frank close-fit b₄₄ is a triangular-section fit that the Haskind
+    // excitation inherits.
+    let curves = compare(DATA).unwrap();
+    let argmax = |v: &[f64]| {
+        v.iter()
+            .enumerate()
+            .fold((0, f64::MIN), |a, (i, &x)| if x > a.1 { (i, x) } else { a })
+            .0
+    };
+    for (hull, kn, lo, hi) in [
+        ("box", 0, 0.4, 0.6),
+        ("box", 5, 0.45, 0.7),
+        ("vhull", 5, 1.4, 2.1),
+    ] {
+        let c = &curves[&(case(hull, kn, 90), "roll".to_string())];
+        let (wo, wr) = (c.omega[argmax(&c.ours)], c.omega[argmax(&c.reference)]);
+        assert!(
+            (wo - wr).abs() <= 0.06,
+            "{hull} {kn} kn: resonance {wo} vs {wr}"
+        );
+        assert!(
+            (lo..hi).contains(&c.peak_ratio()),
+            "{hull} {kn} kn: peak ratio {}",
+            c.peak_ratio()
+        );
+        // The closed form has no Froude–Krylov long-wave moment: roll → 0, not the wave slope.
+        assert!(
+            c.long_wave_ratio() < 0.01,
+            "{hull}: {}",
+            c.long_wave_ratio()
+        );
+    }
+    // The heading factor: quartering to beam peak ratio of the box at rest, 0.36 against
+    // PDStrip's 0.31.
+    let peak = |h: u32, ours: bool| {
+        let c = &curves[&(case("box", 0, h), "roll".to_string())];
+        let v = if ours { &c.ours } else { &c.reference };
+        v.iter().cloned().fold(0.0, f64::max)
+    };
+    let (o, r) = (
+        peak(60, true) / peak(90, true),
+        peak(60, false) / peak(90, false),
+    );
+    assert!((o / r - 1.0).abs() < 0.25, "{o} vs {r}");
+}
