@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use anyhow::{ensure, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use searisk::criteria::operability::PeriodRule;
 use searisk::seakeeping::{Quantity, ResponseId, ResponseModel};
 use searisk::statistics::quadrature::DEFAULT_INTERVALS;
 use searisk::statistics::summary::RowKind;
@@ -15,11 +16,14 @@ use searisk::waves::{Spectrum, Spreading};
 use searisk::Ship;
 
 use crate::commands::{
-    is, push_stat_rows, rao_cells, response_position, sea_header, RAO_COLUMNS, STATS_COLUMNS,
+    is, push_stat_rows, rao_cells, response_position, roll_header, sea_header, RAO_COLUMNS,
+    STATS_COLUMNS,
 };
 use crate::inputs::{self, OmegaRange};
+use crate::operability::Study;
 use crate::output::{format_num, header, write_atomic, Cell, Table};
 use crate::plot::{self, Panel, Series};
+use crate::RollArgs;
 
 /// Arguments of `searisk assess`.
 #[derive(Args, Debug)]
@@ -54,6 +58,11 @@ pub struct AssessArgs {
     /// Integration range of the wave frequency A:B [rad/s].
     #[arg(long, value_name = "A:B", default_value = "0.05:4.0")]
     pub omega_range: OmegaRange,
+    /// Criteria set for the operability polar (built-in name or TOML file).
+    #[arg(long, value_name = "NAME|FILE", default_value = "nordforsk-fast-craft")]
+    pub set: String,
+    #[command(flatten)]
+    pub roll: RollArgs,
 }
 
 /// The validated configuration of an assessment.
@@ -81,6 +90,8 @@ impl Assessment {
             Some(p) => inputs::load_ship(p)?,
             None => Ship::from_toml(searisk::ship::SSC3_TOML).expect("built-in ship is valid"), // invariant: tested in ship::tests
         };
+        let mut ship = ship;
+        inputs::apply_roll_damping(&mut ship, a.roll.roll_damping_fraction)?;
         ensure!(
             !a.speeds_kn.is_empty(),
             "--speeds-kn: give at least one speed"
@@ -178,6 +189,8 @@ pub fn run(a: &AssessArgs) -> Result<String> {
 
     let mut extra = vec![format!("ship: {}", ship.name)];
     extra.extend(sea_header(&cfg.sea, &cfg.grid, cfg.exposure / 3600.0));
+    extra.push(roll_header(ship));
+    extra.push(crate::commands::MSI_NOTE.to_string());
 
     // Long table of every statistic.
     let mut cols = vec!["speed_kn", "heading_deg"];
@@ -197,9 +210,15 @@ pub fn run(a: &AssessArgs) -> Result<String> {
     // Summary: the designer's view.
     let cog = ship.point_index("CoG").ok();
     let fp = focus_point(ship);
-    let mut scols: Vec<String> = ["speed_kn", "heading_deg", "heave_rms_m", "pitch_rms_deg"]
-        .map(String::from)
-        .to_vec();
+    let mut scols: Vec<String> = [
+        "speed_kn",
+        "heading_deg",
+        "heave_rms_m",
+        "pitch_rms_deg",
+        "roll_rms_deg",
+    ]
+    .map(String::from)
+    .to_vec();
     let acc_points: Vec<usize> = [cog, fp]
         .into_iter()
         .flatten()
@@ -208,6 +227,16 @@ pub fn run(a: &AssessArgs) -> Result<String> {
         .collect();
     for &p in &acc_points {
         scols.push(format!("acc_rms_{}_m_s2", ship.points[p].name));
+    }
+    let bridge = ship.point_index("bridge").ok();
+    if let Some(p) = bridge {
+        scols.push(format!("lat_acc_rms_{}_m_s2", ship.points[p].name));
+    }
+    let passengers: Vec<usize> = (0..ship.points.len())
+        .filter(|&p| ship.points[p].passenger)
+        .collect();
+    for &p in &passengers {
+        scols.push(format!("msi_{}", ship.points[p].name));
     }
     let slam_points: Vec<usize> = (0..ship.points.len())
         .filter(|&p| ship.points[p].local_draught.is_some())
@@ -234,8 +263,15 @@ pub fn run(a: &AssessArgs) -> Result<String> {
             let mut cells: Vec<Cell> = vec![cfg.speeds_kn[i].into(), cfg.headings_deg[j].into()];
             cells.push(value(r, q(Quantity::Heave), None, |x| x.std).into());
             cells.push(value(r, q(Quantity::Pitch), None, |x| x.std.map(f64::to_degrees)).into());
+            cells.push(value(r, q(Quantity::Roll), None, |x| x.std.map(f64::to_degrees)).into());
             for &p in &acc_points {
                 cells.push(value(r, q(Quantity::VerticalAcceleration), Some(p), |x| x.std).into());
+            }
+            if let Some(p) = bridge {
+                cells.push(value(r, q(Quantity::LateralAcceleration), Some(p), |x| x.std).into());
+            }
+            for &p in &passengers {
+                cells.push(value(r, RowKind::Msi, Some(p), |x| x.probability).into());
             }
             for &p in &slam_points {
                 cells.push(value(r, RowKind::Slamming, Some(p), |x| x.rate_per_hour).into());
@@ -341,6 +377,22 @@ pub fn run(a: &AssessArgs) -> Result<String> {
         &polar_series,
     )?;
 
+    // Operability polar for the criteria set, in the same sea shape (Tp, γ, spreading).
+    let set = inputs::criteria_set(&a.set, ship.lpp)?;
+    let study = Study::new(
+        ship.clone(),
+        set,
+        PeriodRule::PeakPeriod(a.tp),
+        a.gamma,
+        Some(a.spreading_n),
+        &a.omega_range,
+        &a.speeds_kn,
+        a.heading_step_deg,
+    )?;
+    let og = study.compute()?;
+    let op_table = study.table(&og);
+    let op_polar = study.polars(&og)?.swap_remove(0);
+
     // Everything computed: now write, each file atomically.
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("creating output folder {}", a.out.display()))?;
@@ -350,11 +402,32 @@ pub fn run(a: &AssessArgs) -> Result<String> {
         ("rao_head_seas.csv", rao.csv()?),
         ("rao_head_seas.svg", rao_svg),
         ("polar_acceleration.svg", polar_svg),
+        ("operability.csv", op_table.csv()?),
+        ("operability_polar.svg", op_polar.1),
     ];
     for (name, text) in &files {
         write_atomic(&a.out.join(name), text.as_bytes())?;
     }
     let mut out = summary.text();
+    out.push_str(&format!(
+        "\noperability ({}, Tp {} s, cos^{}): lowest limiting Hs per speed\n",
+        study.set.name, a.tp, a.spreading_n
+    ));
+    for (i, kn) in cfg.speeds_kn.iter().enumerate() {
+        let (j, l) = og.limits[i]
+            .iter()
+            .enumerate()
+            .min_by(|x, y| x.1.hs.total_cmp(&y.1.hs))
+            .expect("at least one heading"); // invariant: headings include 0 and 180
+        out.push_str(&format!(
+            "  {} kn: {:.2} m at {} deg, limited by {}\n",
+            format_num(*kn),
+            l.hs,
+            format_num(cfg.headings_deg[j]),
+            l.criterion
+                .map_or("nothing", |c| study.set.criteria[c].name.as_str())
+        ));
+    }
     out.push_str(&format!(
         "\nwrote {} files to {}/: {}\n",
         files.len(),

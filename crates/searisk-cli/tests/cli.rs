@@ -217,19 +217,29 @@ fn assess_writes_its_files_and_a_summary() {
             && text.contains("slams_per_h_FP")
             && text.contains("vbm_mpm_MN_m")
     );
-    // 4 speeds × 13 headings.
+    assert!(
+        text.contains("roll_rms_deg")
+            && text.contains("msi_saloon")
+            && text.contains("lat_acc_rms_bridge_m_s2")
+    );
+    // 4 speeds × 13 headings, then the operability lines.
+    let (table, rest) = text.split_once("\noperability").unwrap();
     assert_eq!(
-        text.lines()
-            .filter(|l| !l.starts_with('#') && !l.is_empty() && !l.starts_with("wrote"))
+        table
+            .lines()
+            .filter(|l| !l.starts_with('#') && !l.is_empty())
             .count(),
         1 + 52
     );
+    assert!(rest.contains("nordforsk-fast-craft") && rest.contains("limited by"));
     for f in [
         "summary.csv",
         "stats.csv",
         "rao_head_seas.csv",
         "rao_head_seas.svg",
         "polar_acceleration.svg",
+        "operability.csv",
+        "operability_polar.svg",
     ] {
         let p = out.join(f);
         assert!(p.exists(), "{f}");
@@ -238,7 +248,7 @@ fn assess_writes_its_files_and_a_summary() {
     }
     assert_eq!(
         std::fs::read_dir(&out).unwrap().count(),
-        5,
+        7,
         "no temporary files left"
     );
 }

@@ -23,6 +23,12 @@
 //! z_m = 8.1
 //! freeboard_m = 8.1              # optional: green water is counted where it is given
 //! local_draught_m = 1.2          # optional: slamming is counted where it is given
+//! passenger = false              # optional: passenger positions get MSI in `assess`
+//!
+//! [roll]                         # optional (closed-form.md §6)
+//! natural_period_s = 9.0         # replaces the A₄₄ fit
+//! damping_fraction = 0.05        # viscous share μ of critical (default 0.05)
+//! quadratic_damping_kn_m_s2 = 0  # B₂ in B₂φ̇|φ̇|, linearised per sea state
 //! ```
 //!
 //! Unknown keys are rejected so that typos are caught. Parsing a string is pure; reading the file
@@ -99,6 +105,8 @@ pub struct PointSpec {
     pub freeboard_m: Option<f64>,
     /// Local draught for bottom slamming [m].
     pub local_draught_m: Option<f64>,
+    /// Whether passengers sit here (`assess` reports their motion sickness incidence).
+    pub passenger: Option<bool>,
 }
 
 /// The whole ship file.
@@ -144,6 +152,8 @@ pub struct Point {
     pub freeboard: Option<f64>,
     /// Local draught [m], if given.
     pub local_draught: Option<f64>,
+    /// A passenger position.
+    pub passenger: bool,
 }
 
 /// Validated ship particulars, in SI units. Construct with [`Ship::from_toml`] or
@@ -424,6 +434,7 @@ impl Ship {
                 z,
                 freeboard,
                 local_draught,
+                passenger: p.passenger.unwrap_or(false),
             });
         }
 
