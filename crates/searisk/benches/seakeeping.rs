@@ -2,9 +2,16 @@
 //! (SuperSeaCat 3, 4 speeds × 13 headings, cos² spreading over 24 directions, 801 frequencies).
 //! The baseline `assess_grid_direct` sums the spreading directions per heading without sharing
 //! them across headings, so the two can be quoted as a ratio from the same run.
+//!
+//! Operability (issue 3): the full polar (4 speeds × 13 headings, bisection on H_s for the set
+//! and each criterion, cos² seas, NORDFORSK fast-craft set) on the H_s²-scaled path, and one
+//! cell on the general path (fixed steepness: every evaluation recomputes the moments), so the
+//! cost per cell of the two can be compared in the same run.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use num_complex::Complex64;
+use searisk::criteria::operability::{operability_grid, PeriodRule, SeaModel};
+use searisk::criteria::sets::CriteriaSet;
 use searisk::seakeeping::{Quantity, ResponseModel};
 use searisk::statistics::{FrequencyGrid, SeaState, ShortTerm};
 use searisk::waves::spectrum::Period;
@@ -57,6 +64,41 @@ fn benches(c: &mut Criterion) {
                 .map(|&v| headings.iter().map(|&h| st.moments(v, h)).collect())
                 .collect();
             black_box(r)
+        })
+    });
+    group.finish();
+
+    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp).unwrap();
+    let sea = |period| SeaModel {
+        period,
+        gamma: 3.3,
+        spreading: Some(Spreading::cos_n(2).unwrap()),
+        grid: FrequencyGrid::default_grid(),
+    };
+    let fixed_tp = sea(PeriodRule::PeakPeriod(8.0));
+    let steep = sea(PeriodRule::Steepness(1.0 / 20.0));
+    let mut group = c.benchmark_group("operability");
+    group.sample_size(10);
+    group.bench_function("operability_polar_52_cells_scaled", |b| {
+        b.iter(|| {
+            black_box(
+                operability_grid(&ship, &set, &fixed_tp, &speeds, &headings, |_, _| {}).unwrap(),
+            )
+        })
+    });
+    group.bench_function("operability_1_cell_general_path", |b| {
+        b.iter(|| {
+            black_box(
+                operability_grid(
+                    &ship,
+                    &set,
+                    &steep,
+                    &speeds[3..],
+                    &headings[12..],
+                    |_, _| {},
+                )
+                .unwrap(),
+            )
         })
     });
     group.finish();

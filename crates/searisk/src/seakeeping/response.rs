@@ -254,6 +254,23 @@ impl FrequencyResponse {
     /// The complex transfer function of one response at position `p` (ignored for heave,
     /// pitch, roll and VBM).
     pub fn value(&self, quantity: Quantity, p: &Position) -> Complex64 {
+        if matches!(
+            quantity,
+            Quantity::VerticalMotion
+                | Quantity::VerticalAcceleration
+                | Quantity::VerticalAccelerationWf
+                | Quantity::RelativeMotion
+                | Quantity::RelativeVelocity
+        ) {
+            self.value_with(quantity, p, &self.at_position(p))
+        } else {
+            self.value_with(quantity, p, &self.at(0.0))
+        }
+    }
+
+    /// As [`FrequencyResponse::value`], with the point responses `pt` = `at_position(p)`
+    /// already computed (so that several quantities at one point share them).
+    pub fn value_with(&self, quantity: Quantity, p: &Position, pt: &PointTransfer) -> Complex64 {
         match quantity {
             Quantity::Heave => self.vertical.heave,
             Quantity::Pitch => self.vertical.pitch,
@@ -266,12 +283,12 @@ impl FrequencyResponse {
             }
             Quantity::VerticalAccelerationWf => {
                 let f = self.kin.abs_omega_e() / (2.0 * std::f64::consts::PI);
-                self.at_position(p).acceleration * Weighting::Wf.response(f)
+                pt.acceleration * Weighting::Wf.response(f)
             }
-            Quantity::VerticalMotion => self.at_position(p).motion,
-            Quantity::VerticalAcceleration => self.at_position(p).acceleration,
-            Quantity::RelativeMotion => self.at_position(p).relative_motion,
-            Quantity::RelativeVelocity => self.at_position(p).relative_velocity,
+            Quantity::VerticalMotion => pt.motion,
+            Quantity::VerticalAcceleration => pt.acceleration,
+            Quantity::RelativeMotion => pt.relative_motion,
+            Quantity::RelativeVelocity => pt.relative_velocity,
         }
     }
 }

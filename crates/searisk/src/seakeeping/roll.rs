@@ -224,10 +224,9 @@ impl RollModel {
             // b_f·ϖ^{-1.3} < −2.9·7.9e3: the exponential underflows to zero.
             return 0.0;
         }
-        self.b44_scale
-            * self.a_f
-            * (self.b_f * abs_omega_e.powf(-1.3)).exp()
-            * abs_omega_e.powf(self.d_f)
+        // exp(b_f ϖ^{−1.3}) ϖ^{d_f} = exp(b_f e^{−1.3 ln ϖ} + d_f ln ϖ): one logarithm.
+        let ln_w = abs_omega_e.ln();
+        self.b44_scale * self.a_f * (self.b_f * (-1.3 * ln_w).exp() + self.d_f * ln_w).exp()
     }
 
     /// Total linear damping B₄₄ = L·b₄₄ + μB₄₄,crit + `extra` [N·m·s/rad] (R9); `extra` is the

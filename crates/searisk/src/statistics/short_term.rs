@@ -107,19 +107,20 @@ pub struct ShortTerm {
     spectral_weight: Vec<f64>,
     responses: Vec<ResponseId>,
     positions: Vec<Position>,
+    /// Distinct positions, and for each response the index of its position there.
+    distinct: Vec<Position>,
+    slot: Vec<usize>,
     directions: Vec<(f64, f64)>,
-    /// Whether every response is the same at β and 360° − β (so directions can be folded).
-    side_symmetric: bool,
 }
 
 /// Relative tolerance on the equivalent roll damping of the stochastic linearisation.
 const LINEARISATION_TOLERANCE: f64 = 1e-6;
 
-/// Folds a relative heading [rad] onto [0, π] when responses depend on it through cos β and
-/// |sin β| only (`symmetric`), otherwise onto [0, 2π).
-fn fold(beta: f64, symmetric: bool) -> f64 {
+/// Folds a relative heading [rad] onto [0, π]: responses on the centreline depend on it through
+/// cos β and |sin β| only.
+fn fold(beta: f64) -> f64 {
     let b = beta.rem_euclid(2.0 * std::f64::consts::PI);
-    if symmetric && b > std::f64::consts::PI {
+    if b > std::f64::consts::PI {
         2.0 * std::f64::consts::PI - b
     } else {
         b
@@ -147,18 +148,26 @@ impl ShortTerm {
                     .map_or(Position::default(), |i| (&ship.points[i]).into())
             })
             .collect();
-        let side_symmetric = responses
-            .iter()
-            .zip(&positions)
-            .all(|(r, p)| !r.quantity.side_dependent(p.y));
+        let mut distinct: Vec<Position> = Vec::new();
+        let mut slot = Vec::with_capacity(positions.len());
+        // Each position and its mirror (y → −y), for the folded heading grid.
+        for p in &positions {
+            for q in [*p, Position { y: -p.y, ..*p }] {
+                if !distinct.contains(&q) {
+                    distinct.push(q);
+                }
+            }
+            slot.push(distinct.iter().position(|q| q == p).unwrap_or(0));
+        }
         Ok(ShortTerm {
+            distinct,
+            slot,
             model: ResponseModel::new(ship),
             grid,
             spectral_weight,
             responses,
             positions,
             directions: sea.direction_weights(),
-            side_symmetric,
         })
     }
 
@@ -182,7 +191,33 @@ impl ShortTerm {
         extra_roll_damping: f64,
         out: &mut [Moments],
     ) {
+        self.accumulate(speed, beta, extra_roll_damping, out, &[], &mut []);
+    }
+
+    /// As [`ShortTerm::long_crested_into`], and also the side-dependent responses `mirror`
+    /// (indices into the responses) at their points mirrored to the other side (y → −y),
+    /// written to `out_mirror`. At β the mirrored point sees what the point itself sees at
+    /// 360° − β.
+    fn accumulate(
+        &self,
+        speed: f64,
+        beta: f64,
+        extra_roll_damping: f64,
+        out: &mut [Moments],
+        mirror: &[usize],
+        out_mirror: &mut [Moments],
+    ) {
         out.iter_mut().for_each(|m| *m = Moments::default());
+        out_mirror.iter_mut().for_each(|m| *m = Moments::default());
+        let mirror_slot: Vec<usize> = mirror
+            .iter()
+            .map(|&k| {
+                let p = self.positions[k];
+                let m = Position { y: -p.y, ..p };
+                self.distinct.iter().position(|q| *q == m).unwrap_or(0)
+            })
+            .collect();
+        let mut pts = Vec::with_capacity(self.distinct.len());
         for (&omega, &sw) in self.grid.omega().iter().zip(&self.spectral_weight) {
             if sw == 0.0 {
                 continue;
@@ -191,16 +226,25 @@ impl ShortTerm {
                 .model
                 .evaluate_damped(omega, speed, beta, extra_roll_damping);
             let we2 = fr.kin.omega_e * fr.kin.omega_e;
-            for ((r, pos), m) in self
-                .responses
-                .iter()
-                .zip(&self.positions)
-                .zip(out.iter_mut())
-            {
-                let p = fr.value(r.quantity, pos).norm_sqr() * sw;
+            let add = |m: &mut Moments, p: f64| {
                 m.m0 += p;
                 m.m2 += p * we2;
                 m.m4 += p * we2 * we2;
+            };
+            pts.clear();
+            pts.extend(self.distinct.iter().map(|p| fr.at_position(p)));
+            for (k, (r, m)) in self.responses.iter().zip(out.iter_mut()).enumerate() {
+                let z = fr.value_with(r.quantity, &self.positions[k], &pts[self.slot[k]]);
+                add(m, z.norm_sqr() * sw);
+            }
+            for ((&k, &j), m) in mirror.iter().zip(&mirror_slot).zip(out_mirror.iter_mut()) {
+                let p = &self.distinct[j];
+                add(
+                    m,
+                    fr.value_with(self.responses[k].quantity, p, &pts[j])
+                        .norm_sqr()
+                        * sw,
+                );
             }
         }
     }
@@ -330,13 +374,26 @@ impl ShortTerm {
                 })
                 .collect();
         }
-        let sym = self.side_symmetric;
-        let key = |b: f64| (fold(b, sym) * 1e9).round() as i64;
+        // Side-dependent responses (vertical responses off the centreline) at 360° − β equal
+        // those of the mirrored point at β, so directions are folded onto [0, π] for every
+        // response and the mirrored points are accumulated alongside.
+        let mirror: Vec<usize> = (0..self.responses.len())
+            .filter(|&k| {
+                self.responses[k]
+                    .quantity
+                    .side_dependent(self.positions[k].y)
+            })
+            .collect();
+        let mut mirror_slot = vec![None; self.responses.len()];
+        for (j, &k) in mirror.iter().enumerate() {
+            mirror_slot[k] = Some(j);
+        }
+        let key = |b: f64| (fold(b) * 1e9).round() as i64;
         let mut unique: Vec<f64> = Vec::new();
         let mut index: HashMap<i64, usize> = HashMap::new();
         for &nu in headings {
             for &(mu, _) in &self.directions {
-                let b = fold(nu - mu, sym);
+                let b = fold(nu - mu);
                 index.entry(key(b)).or_insert_with(|| {
                     unique.push(b);
                     unique.len() - 1
@@ -348,14 +405,15 @@ impl ShortTerm {
         speeds
             .iter()
             .map(|&v| {
-                let per_dir: Vec<Vec<Moments>> = unique
+                let per_dir: Vec<(Vec<Moments>, Vec<Moments>)> = unique
                     .iter()
                     .map(|&b| {
                         let mut m = vec![Moments::default(); self.responses.len()];
-                        self.long_crested_into(v, b, 0.0, &mut m);
+                        let mut mm = vec![Moments::default(); mirror.len()];
+                        self.accumulate(v, b, 0.0, &mut m, &mirror, &mut mm);
                         done += 1;
                         progress(done, total);
-                        m
+                        (m, mm)
                     })
                     .collect();
                 headings
@@ -363,9 +421,15 @@ impl ShortTerm {
                     .map(|&nu| {
                         let mut sum = vec![Moments::default(); self.responses.len()];
                         for &(mu, w) in &self.directions {
-                            let d = &per_dir[index[&key(nu - mu)]];
-                            for (s, m) in sum.iter_mut().zip(d) {
-                                s.add_scaled(m, w);
+                            let (d, dm) = &per_dir[index[&key(nu - mu)]];
+                            let flipped = (nu - mu).rem_euclid(2.0 * std::f64::consts::PI)
+                                > std::f64::consts::PI;
+                            for (k, s) in sum.iter_mut().enumerate() {
+                                let src = match (flipped, mirror_slot[k]) {
+                                    (true, Some(j)) => &dm[j],
+                                    _ => &d[k],
+                                };
+                                s.add_scaled(src, w);
                             }
                         }
                         sum
@@ -548,7 +612,7 @@ mod tests {
             (PI + 0.2, PI - 0.2),
             (2.0 * PI + 0.3, 0.3),
         ] {
-            assert!((fold(b, true) - f).abs() < 1e-12);
+            assert!((fold(b) - f).abs() < 1e-12);
         }
     }
 }
