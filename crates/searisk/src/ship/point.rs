@@ -1,0 +1,121 @@
+//! Named points of the ship file (`[[point]]`): where point responses, slamming, green water
+//! and passenger criteria are evaluated.
+
+use serde::Deserialize;
+
+use crate::error::{require_in, require_positive, Error, Result};
+
+/// A `[[point]]` entry as written in the file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointSpec {
+    /// Name used on the command line (`--point NAME`) and in outputs.
+    pub name: String,
+    /// x from amidships, forward positive [m].
+    pub x_m: f64,
+    /// y from the centreline, to port positive [m].
+    pub y_m: f64,
+    /// z above the calm waterline [m].
+    pub z_m: f64,
+    /// Local freeboard for green water [m].
+    pub freeboard_m: Option<f64>,
+    /// Local draught for bottom slamming [m].
+    pub local_draught_m: Option<f64>,
+    /// Whether passengers sit here (`assess` reports their motion sickness incidence).
+    pub passenger: Option<bool>,
+}
+
+/// A validated point on the ship (SI).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Point {
+    /// Name.
+    pub name: String,
+    /// x from amidships, forward positive [m].
+    pub x: f64,
+    /// y to port [m].
+    pub y: f64,
+    /// z above the calm waterline [m].
+    pub z: f64,
+    /// Local freeboard [m], if given.
+    pub freeboard: Option<f64>,
+    /// Local draught [m], if given.
+    pub local_draught: Option<f64>,
+    /// A passenger position.
+    pub passenger: bool,
+}
+
+/// Validates the `[[point]]` entries against the main dimensions [m].
+pub(super) fn validate_points(
+    specs: &[PointSpec],
+    lpp: f64,
+    breadth: f64,
+    draught: f64,
+) -> Result<Vec<Point>> {
+    let mut points: Vec<Point> = Vec::with_capacity(specs.len());
+    for (i, p) in specs.iter().enumerate() {
+        let f = |key: &str| format!("point[{i}].{key}");
+        if p.name.trim().is_empty() {
+            return Err(Error::Missing {
+                field: f("name"),
+                hint: "give each point a non-empty name".into(),
+            });
+        }
+        if points.iter().any(|q| q.name == p.name) {
+            return Err(Error::Inconsistent(format!(
+                "point name `{}` is used twice",
+                p.name
+            )));
+        }
+        let x = require_in(
+            &f("x_m"),
+            p.x_m,
+            -lpp / 2.0,
+            lpp / 2.0,
+            false,
+            "m from amidships (within the hull length)",
+        )?;
+        let y = require_in(
+            &f("y_m"),
+            p.y_m,
+            -breadth,
+            breadth,
+            false,
+            "m from the centreline",
+        )?;
+        let z = require_in(
+            &f("z_m"),
+            p.z_m,
+            -draught,
+            lpp,
+            false,
+            "m above the waterline",
+        )?;
+        let freeboard = p
+            .freeboard_m
+            .map(|v| require_positive(&f("freeboard_m"), v, "m"))
+            .transpose()?;
+        let local_draught = p
+            .local_draught_m
+            .map(|v| {
+                require_in(
+                    &f("local_draught_m"),
+                    v,
+                    0.0,
+                    draught * 4.0,
+                    false,
+                    "m (0 to 4·draught_m)",
+                )
+            })
+            .transpose()?;
+        points.push(Point {
+            name: p.name.clone(),
+            x,
+            y,
+            z,
+            freeboard,
+            local_draught,
+            passenger: p.passenger.unwrap_or(false),
+        });
+    }
+    Ok(points)
+}
