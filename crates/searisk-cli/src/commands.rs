@@ -340,6 +340,14 @@ pub fn stats(a: &StatsArgs) -> Result<String> {
     extra.push(roll_header(&ship));
     extra.push(MSI_NOTE.to_string());
     let st = ShortTerm::new(&ship, &sea, grid, ResponseId::standard_set(&points))?;
+    if ship.roll.quadratic_damping > 0.0 {
+        let x = st.equivalent_roll_damping(v, beta);
+        extra.push(format!(
+            "roll quadratic damping linearised in this sea: B_eq - B_1 = sqrt(8/pi) B_2 std(roll rate) = {x:.6e} N.m.s/rad \
+             ({:.4} of critical)",
+            x / ship.roll_model().critical_damping()
+        ));
+    }
     let moments = st.moments(v, beta);
     let rows = summarize(&ship, st.responses(), &moments, exposure)?;
     let mut t = Table::new(header(&extra), &STATS_COLUMNS);

@@ -67,9 +67,15 @@ fn rao_csv_has_the_fixed_columns_and_finite_values() {
         "omega_rad_s,omega_e_rad_s,quantity,point,amplitude,phase_deg,unit"
     );
     let rows: Vec<&str> = lines.collect();
-    // 80 frequencies × (heave, pitch, roll, 5 point quantities at FP, vbm).
-    assert_eq!(rows.len(), 80 * 9);
-    for q in ["roll", "lateral_acceleration"] {
+    // 80 frequencies × (heave, pitch, roll, roll velocity and acceleration, 5 point quantities
+    // at FP, vbm).
+    assert_eq!(rows.len(), 80 * 11);
+    for q in [
+        "roll",
+        "roll_velocity",
+        "roll_acceleration",
+        "lateral_acceleration",
+    ] {
         assert!(rows.iter().any(|r| r.split(',').nth(2) == Some(q)), "{q}");
     }
     for r in &rows {

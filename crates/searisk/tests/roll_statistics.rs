@@ -105,3 +105,27 @@ fn heading_grid_equals_direct_sums_with_an_off_centre_point() {
     // … but not for the lateral acceleration, which is roll times a lever.
     assert!((g[0][1][1].m0 / g[0][2][1].m0 - 1.0).abs() < 1e-9);
 }
+
+#[test]
+fn roll_velocity_and_acceleration_moments_follow_from_roll() {
+    // m₀ of the roll velocity is m₂ of roll, and m₀ of the roll acceleration is m₄.
+    let ship = Ship::from_toml(SSC3_TOML).unwrap();
+    let q = |quantity| ResponseId {
+        quantity,
+        point: None,
+    };
+    let st = ShortTerm::new(
+        &ship,
+        &beam_sea(2.0),
+        FrequencyGrid::simpson(0.05, 4.0, 800).unwrap(),
+        vec![
+            q(Quantity::Roll),
+            q(Quantity::RollVelocity),
+            q(Quantity::RollAcceleration),
+        ],
+    )
+    .unwrap();
+    let m = st.moments(8.0, 100f64.to_radians());
+    assert!((m[1].m0 / m[0].m2 - 1.0).abs() < 1e-12);
+    assert!((m[2].m0 / m[0].m4 - 1.0).abs() < 1e-12);
+}

@@ -3,7 +3,7 @@
 
 use super::interruptions::tipping_rate_per_minute;
 use super::sets::{CriteriaSet, Measure, PointSelection};
-use super::sickness::{msi_from_moments, msi_iso};
+use super::sickness::{mean_absolute, msi_from_moments, msi_iso, msi_ohanlon_mccauley};
 use crate::error::{Error, Result};
 use crate::seakeeping::ResponseId;
 use crate::ship::Ship;
@@ -152,6 +152,17 @@ impl Plan {
                         .map_or(0.0, |f| green_water(m, f).probability),
                     Measure::Msi { hours } => msi_from_moments(m, hours, self.g),
                     Measure::MsiIso { hours } => msi_iso(m.std(), hours * 3600.0),
+                    Measure::MsiOhanlon => {
+                        if m.m0 > 0.0 && m.m2 > 0.0 {
+                            msi_ohanlon_mccauley(
+                                mean_absolute(m.std()),
+                                (m.m2 / m.m0).sqrt(),
+                                self.g,
+                            )
+                        } else {
+                            0.0
+                        }
+                    }
                     Measure::Mii {
                         tipping_coefficient,
                         ..
@@ -165,5 +176,73 @@ impl Plan {
                 }
             })
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ship::SSC3_TOML;
+    use crate::statistics::{FrequencyGrid, SeaState, ShortTerm};
+    use crate::waves::spectrum::Period;
+    use crate::waves::Spectrum;
+
+    fn evaluate(set_text: &str) -> (CriteriaSet, Vec<CheckResult>, Vec<Moments>) {
+        let ship = Ship::from_toml(SSC3_TOML).unwrap();
+        let set = CriteriaSet::from_toml(set_text).unwrap();
+        let plan = Plan::new(&set, &ship).unwrap();
+        let sea = SeaState::long_crested(Spectrum::jonswap(2.0, Period::Peak(7.0), 3.3).unwrap());
+        let st = ShortTerm::new(
+            &ship,
+            &sea,
+            FrequencyGrid::simpson(0.05, 4.0, 400).unwrap(),
+            plan.responses().to_vec(),
+        )
+        .unwrap();
+        let m = st.moments(15.0, 150f64.to_radians());
+        (set.clone(), plan.evaluate(&set, &ship, &m), m)
+    }
+
+    #[test]
+    fn values_follow_the_moments_and_the_two_msi_fits_agree_at_two_hours() {
+        let (set, r, m) = evaluate(
+            "name = \"t\"\n\
+             [[criterion]]\nquantity = \"vertical_acceleration\"\npoint = \"FP\"\nlimit = 0.1\nunit = \"g\"\n\
+             [[criterion]]\nquantity = \"vertical_acceleration\"\npoint = \"FP\"\nstatistic = \"significant\"\nlimit = 1\n\
+             [[criterion]]\nquantity = \"msi\"\npoint = \"FP\"\nlimit = 1\nhours = 2\n\
+             [[criterion]]\nquantity = \"msi_ohanlon\"\npoint = \"FP\"\nlimit = 1\n\
+             [[criterion]]\nquantity = \"msi_iso\"\npoint = \"FP\"\nlimit = 1\nhours = 2\n",
+        );
+        assert_eq!(set.criteria.len(), 5);
+        // One response serves the first four criteria; msi_iso needs the W_f-weighted one.
+        assert_eq!(m.len(), 2);
+        assert!((r[0].value - m[0].std()).abs() < 1e-12);
+        assert!((r[1].value - 2.0 * m[0].std()).abs() < 1e-12);
+        assert!((r[0].margin() - (1.0 - r[0].value / (0.1 * 9.81))).abs() < 1e-12);
+        let (msi, ohanlon, iso) = (r[2].value, r[3].value, r[4].value);
+        assert!(msi > 0.01 && msi < 1.0);
+        assert!((msi - ohanlon).abs() < 0.03, "{msi} vs {ohanlon}");
+        // The W_f weighting (≤ 1.01) can only lower the RMS.
+        assert!(m[1].std() <= 1.01 * m[0].std() && iso > 0.0);
+    }
+
+    #[test]
+    fn missing_points_and_point_data_are_named() {
+        let ship = Ship::from_toml(SSC3_TOML).unwrap();
+        let plan = |t: &str| Plan::new(&CriteriaSet::from_toml(t).unwrap(), &ship);
+        let e = plan("name = \"t\"\n[[criterion]]\nquantity = \"heave\"\nlimit = 1\n[[criterion]]\nquantity = \"slamming\"\npoint = \"bridge\"\nlimit = 0.03\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("bridge") && e.contains("local_draught_m"), "{e}");
+        let e = plan("name = \"t\"\n[[criterion]]\nquantity = \"roll\"\nlimit = 1\n[[criterion]]\nquantity = \"vertical_acceleration\"\npoint = \"galley\"\nlimit = 1\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("galley") && e.contains("CoG"), "{e}");
+        let e = CriteriaSet::from_toml(
+            "name = \"t\"\n[[criterion]]\nquantity = \"msi_ohanlon\"\npoint = \"FP\"\nlimit = 0.2\nhours = 4\n",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("2-hour"), "{e}");
     }
 }

@@ -8,7 +8,7 @@
 //! [[criterion]]
 //! name = "vertical acceleration at bridge"   # optional; made from the others when absent
 //! quantity = "vertical_acceleration"         # a response name, or slamming, green_water, msi,
-//!                                            # msi_iso, mii_lateral, mii_longitudinal
+//!                                            # msi_ohanlon, msi_iso, mii_lateral, mii_longitudinal
 //! point = "bridge"                           # a point of the ship file, or "*" for every point
 //! statistic = "rms"                          # rms (default) or significant (= 2 rms)
 //! limit = 0.15
@@ -40,6 +40,9 @@ pub enum Measure {
         /// Exposure [h].
         hours: f64,
     },
+    /// Motion sickness incidence after 2 hours by O'Hanlon & McCauley (1974) in Lloyd's form,
+    /// fraction.
+    MsiOhanlon,
     /// Motion sickness incidence by ISO 2631-1 MSDV (W_f), fraction.
     MsiIso {
         /// Exposure [h].
@@ -60,7 +63,7 @@ impl Measure {
         match *self {
             Measure::Rms(q) | Measure::Significant(q) => q,
             Measure::Slamming | Measure::GreenWater => Quantity::RelativeMotion,
-            Measure::Msi { .. } => Quantity::VerticalAcceleration,
+            Measure::Msi { .. } | Measure::MsiOhanlon => Quantity::VerticalAcceleration,
             Measure::MsiIso { .. } => Quantity::VerticalAccelerationWf,
             Measure::Mii { lateral: true, .. } => Quantity::LateralAcceleration,
             Measure::Mii { lateral: false, .. } => Quantity::LongitudinalAcceleration,
@@ -73,9 +76,21 @@ impl Measure {
             Measure::Rms(_) => "rms",
             Measure::Significant(_) => "significant",
             Measure::Slamming | Measure::GreenWater => "probability",
-            Measure::Msi { .. } | Measure::MsiIso { .. } => "incidence",
+            Measure::Msi { .. } | Measure::MsiOhanlon | Measure::MsiIso { .. } => "incidence",
             Measure::Mii { .. } => "rate_per_minute",
         }
+    }
+
+    /// Whether the value is a probability or incidence (a fraction at most 1).
+    pub fn is_probability(&self) -> bool {
+        matches!(
+            self,
+            Measure::Slamming
+                | Measure::GreenWater
+                | Measure::Msi { .. }
+                | Measure::MsiOhanlon
+                | Measure::MsiIso { .. }
+        )
     }
 }
 
@@ -362,6 +377,15 @@ fn criterion_from_spec(i: usize, c: &CriterionSpec) -> Result<Criterion> {
         "green_water" => Measure::GreenWater,
         "msi" => Measure::Msi { hours },
         "msi_iso" => Measure::MsiIso { hours },
+        "msi_ohanlon" => {
+            if c.hours.is_some_and(|h| h != 2.0) {
+                return Err(Error::Inconsistent(format!(
+                    "{}: msi_ohanlon is the 2-hour fit; use msi for other exposures",
+                    f("hours")
+                )));
+            }
+            Measure::MsiOhanlon
+        }
         "mii_lateral" => Measure::Mii {
             lateral: true,
             tipping_coefficient: tipping(LATERAL_TIPPING_COEFFICIENT)?,
@@ -374,7 +398,7 @@ fn criterion_from_spec(i: usize, c: &CriterionSpec) -> Result<Criterion> {
             let q = Quantity::from_name(name).ok_or_else(|| {
                 Error::Parse(format!(
                     "{}: unknown quantity `{name}`; use a response name (roll, vertical_acceleration, …) or \
-                     slamming, green_water, msi, msi_iso, mii_lateral, mii_longitudinal",
+                     slamming, green_water, msi, msi_ohanlon, msi_iso, mii_lateral, mii_longitudinal",
                     f("quantity")
                 ))
             })?;
@@ -405,11 +429,10 @@ fn criterion_from_spec(i: usize, c: &CriterionSpec) -> Result<Criterion> {
         (_, false) => PointSelection::None,
     };
     let default_unit = match measure {
-        Measure::Slamming | Measure::GreenWater | Measure::Msi { .. } | Measure::MsiIso { .. } => {
-            "1"
-        }
+        m if m.is_probability() => "1",
         Measure::Mii { .. } => "per_minute",
         Measure::Rms(q) | Measure::Significant(q) => q.unit(),
+        _ => "1",
     };
     let unit_name = c.unit.as_deref().unwrap_or(default_unit);
     let unit = DisplayUnit::from_name(unit_name).ok_or_else(|| {
@@ -419,11 +442,7 @@ fn criterion_from_spec(i: usize, c: &CriterionSpec) -> Result<Criterion> {
         ))
     })?;
     let limit = require_positive(&f("limit"), c.limit, unit.name)? * unit.factor;
-    if matches!(
-        measure,
-        Measure::Slamming | Measure::GreenWater | Measure::Msi { .. } | Measure::MsiIso { .. }
-    ) && limit > 1.0
-    {
+    if measure.is_probability() && limit > 1.0 {
         return Err(Error::out_of_range(
             f("limit"),
             c.limit,

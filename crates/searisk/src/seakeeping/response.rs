@@ -24,6 +24,10 @@ pub enum Quantity {
     Pitch,
     /// Roll, starboard down positive [rad/m] (decoupled, closed-form.md §6).
     Roll,
+    /// Roll velocity i|ϖ|φ [rad/s per m].
+    RollVelocity,
+    /// Roll acceleration −ϖ²φ [rad/s² per m].
+    RollAcceleration,
     /// Vertical motion at a point [m/m].
     VerticalMotion,
     /// Vertical acceleration at a point [m/s² per m].
@@ -47,10 +51,12 @@ pub enum Quantity {
 
 impl Quantity {
     /// All quantities, in output order.
-    pub const ALL: [Quantity; 9] = [
+    pub const ALL: [Quantity; 11] = [
         Quantity::Heave,
         Quantity::Pitch,
         Quantity::Roll,
+        Quantity::RollVelocity,
+        Quantity::RollAcceleration,
         Quantity::VerticalMotion,
         Quantity::VerticalAcceleration,
         Quantity::LateralAcceleration,
@@ -80,6 +86,8 @@ impl Quantity {
             Quantity::Heave => "heave",
             Quantity::Pitch => "pitch",
             Quantity::Roll => "roll",
+            Quantity::RollVelocity => "roll_velocity",
+            Quantity::RollAcceleration => "roll_acceleration",
             Quantity::LateralAcceleration => "lateral_acceleration",
             Quantity::LongitudinalAcceleration => "longitudinal_acceleration",
             Quantity::VerticalAccelerationWf => "vertical_acceleration_wf",
@@ -96,6 +104,8 @@ impl Quantity {
         match self {
             Quantity::Heave | Quantity::VerticalMotion | Quantity::RelativeMotion => "m/m",
             Quantity::Pitch | Quantity::Roll => "rad/m",
+            Quantity::RollVelocity => "rad/s/m",
+            Quantity::RollAcceleration => "rad/s2/m",
             Quantity::VerticalAcceleration
             | Quantity::LateralAcceleration
             | Quantity::LongitudinalAcceleration
@@ -110,6 +120,8 @@ impl Quantity {
         match self {
             Quantity::Heave | Quantity::VerticalMotion | Quantity::RelativeMotion => "m",
             Quantity::Pitch | Quantity::Roll => "rad",
+            Quantity::RollVelocity => "rad/s",
+            Quantity::RollAcceleration => "rad/s2",
             Quantity::VerticalAcceleration
             | Quantity::LateralAcceleration
             | Quantity::LongitudinalAcceleration
@@ -123,7 +135,12 @@ impl Quantity {
     pub fn at_point(&self) -> bool {
         !matches!(
             self,
-            Quantity::Heave | Quantity::Pitch | Quantity::Roll | Quantity::Vbm
+            Quantity::Heave
+                | Quantity::Pitch
+                | Quantity::Roll
+                | Quantity::RollVelocity
+                | Quantity::RollAcceleration
+                | Quantity::Vbm
         )
     }
 
@@ -275,6 +292,8 @@ impl FrequencyResponse {
             Quantity::Heave => self.vertical.heave,
             Quantity::Pitch => self.vertical.pitch,
             Quantity::Roll => self.roll,
+            Quantity::RollVelocity => Complex64::new(0.0, self.kin.abs_omega_e()) * self.roll,
+            Quantity::RollAcceleration => -self.roll * self.kin.abs_omega_e().powi(2),
             Quantity::Vbm => self.vbm,
             Quantity::LateralAcceleration => self.lateral_acceleration(p.z),
             Quantity::LongitudinalAcceleration => {
@@ -398,7 +417,13 @@ mod tests {
                 for q in Quantity::ALL {
                     // Roll changes sign with sin β; magnitudes are the same on both sides.
                     let (za, zc) = (a.value(q, &p), c.value(q, &p));
-                    let same = if matches!(q, Quantity::Roll | Quantity::LateralAcceleration) {
+                    let same = if matches!(
+                        q,
+                        Quantity::Roll
+                            | Quantity::RollVelocity
+                            | Quantity::RollAcceleration
+                            | Quantity::LateralAcceleration
+                    ) {
                         (za + zc).norm()
                     } else {
                         (za - zc).norm()
@@ -422,7 +447,7 @@ mod tests {
                 for iw in 0..=400 {
                     let w = iw as f64 * 0.01;
                     let r = m.evaluate(w, v, b);
-                    for q in Quantity::ALL {
+                    for q in Quantity::ALL.into_iter().chain(Quantity::CRITERIA_ONLY) {
                         for x in [-44.0, 0.0, 44.0] {
                             let z = r.value(q, &Position { x, y: 5.0, z: 10.0 });
                             assert!(

@@ -251,8 +251,13 @@ impl ShortTerm {
     /// Whether any response involves roll (and so the quadratic-damping linearisation).
     fn needs_roll(&self) -> bool {
         self.responses.iter().zip(&self.positions).any(|(r, p)| {
-            matches!(r.quantity, Quantity::Roll | Quantity::LateralAcceleration)
-                || r.quantity.side_dependent(p.y)
+            matches!(
+                r.quantity,
+                Quantity::Roll
+                    | Quantity::RollVelocity
+                    | Quantity::RollAcceleration
+                    | Quantity::LateralAcceleration
+            ) || r.quantity.side_dependent(p.y)
         })
     }
 
