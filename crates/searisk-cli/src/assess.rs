@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::{ensure, Context, Result};
+use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use searisk::criteria::operability::PeriodRule;
@@ -92,25 +92,8 @@ impl Assessment {
         };
         let mut ship = ship;
         inputs::apply_roll_damping(&mut ship, a.roll.roll_damping_fraction)?;
-        ensure!(
-            !a.speeds_kn.is_empty(),
-            "--speeds-kn: give at least one speed"
-        );
-        let speeds = a
-            .speeds_kn
-            .iter()
-            .map(|&kn| inputs::speed(&ship, kn))
-            .collect::<Result<Vec<_>>>()?;
-        let step = searisk::error::require_in(
-            "--heading-step-deg",
-            a.heading_step_deg,
-            0.0,
-            180.0,
-            true,
-            "deg",
-        )?;
-        let n = (180.0 / step + 1e-9).floor() as usize;
-        let headings_deg: Vec<f64> = (0..=n).map(|i| i as f64 * step).collect();
+        let speeds = inputs::speeds(&ship, &a.speeds_kn)?;
+        let headings_deg = inputs::heading_grid(a.heading_step_deg)?;
         let spectrum = Spectrum::jonswap(a.hs, Period::Peak(a.tp), a.gamma)?;
         let sea = SeaState::short_crested(
             spectrum,

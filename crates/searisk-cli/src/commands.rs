@@ -7,7 +7,6 @@ use searisk::statistics::events::slamming_threshold_velocity;
 use searisk::statistics::summary::RowKind;
 use searisk::statistics::{summarize, FrequencyGrid, SeaState, ShortTerm, StatRow};
 use searisk::units::ms_to_knots;
-use searisk::waves::Spectrum;
 use searisk::Ship;
 
 use crate::inputs;
@@ -319,11 +318,7 @@ pub fn stats(a: &StatsArgs) -> Result<String> {
     let beta = inputs::heading(c.heading_deg)?;
     let points = inputs::point_indices(&ship, &c.points)?;
     let exposure = inputs::exposure(a.hours)?;
-    let spectrum: Spectrum = inputs::stats_spectrum(a.hs, &a.period, a.gamma)?;
-    let sea = match inputs::spreading(a.spreading_n)? {
-        None => SeaState::long_crested(spectrum),
-        Some(s) => SeaState::short_crested(spectrum, s),
-    };
+    let sea = inputs::sea_state(&a.sea)?;
     let grid = FrequencyGrid::simpson(
         a.omega_range.lo,
         a.omega_range.hi,

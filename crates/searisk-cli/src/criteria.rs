@@ -7,13 +7,13 @@ use clap::Args;
 use searisk::criteria::check::{CheckResult, Plan};
 use searisk::criteria::sets::CriteriaSet;
 use searisk::statistics::quadrature::DEFAULT_INTERVALS;
-use searisk::statistics::{FrequencyGrid, SeaState, ShortTerm};
+use searisk::statistics::{FrequencyGrid, ShortTerm};
 use searisk::Ship;
 
 use crate::commands::{point_name, roll_header, sea_header};
 use crate::inputs::{self, OmegaRange};
 use crate::output::{header, Format, Table};
-use crate::{PeriodArgs, RollArgs};
+use crate::{RollArgs, SeaArgs};
 
 /// Arguments of `searisk criteria`.
 #[derive(Args, Debug)]
@@ -32,19 +32,8 @@ pub struct CriteriaArgs {
     /// Heading β [deg] relative to the main wave direction: 180 head seas, 0 following seas.
     #[arg(long, value_name = "BETA")]
     pub heading_deg: f64,
-    /// Significant wave height H_s [m].
-    #[arg(long, value_name = "H")]
-    pub hs: f64,
-    /// Sea-state period: --tp selects the DNV JONSWAP; --ts or --tz the report's generalized
-    /// JONSWAP.
     #[command(flatten)]
-    pub period: PeriodArgs,
-    /// Peak enhancement factor γ, 1 to 6.
-    #[arg(long, value_name = "G", default_value_t = 3.3)]
-    pub gamma: f64,
-    /// cosⁿ spreading exponent (even, 2–100); long-crested when omitted.
-    #[arg(long, value_name = "N")]
-    pub spreading_n: Option<i64>,
+    pub sea: SeaArgs,
     /// Integration range of the wave frequency A:B [rad/s].
     #[arg(long, value_name = "A:B", default_value = "0.05:4.0")]
     pub omega_range: OmegaRange,
@@ -93,11 +82,7 @@ pub fn run(a: &CriteriaArgs) -> Result<String> {
     let set = inputs::criteria_set(&a.set, ship.lpp)?;
     let v = inputs::speed(&ship, a.speed_kn)?;
     let beta = inputs::heading(a.heading_deg)?;
-    let spectrum = inputs::stats_spectrum(a.hs, &a.period, a.gamma)?;
-    let sea = match inputs::spreading(a.spreading_n)? {
-        None => SeaState::long_crested(spectrum),
-        Some(s) => SeaState::short_crested(spectrum, s),
-    };
+    let sea = inputs::sea_state(&a.sea)?;
     let grid = FrequencyGrid::simpson(a.omega_range.lo, a.omega_range.hi, DEFAULT_INTERVALS)?;
     let plan = Plan::new(&set, &ship)?;
     let mut extra = vec![

@@ -9,7 +9,8 @@ use searisk::waves::spectrum::Period;
 use searisk::waves::{Spectrum, Spreading};
 use searisk::Ship;
 
-use crate::{PeriodArgs, SpectrumKind};
+use crate::{PeriodArgs, SeaArgs, SpectrumKind};
+use searisk::statistics::SeaState;
 
 /// Reads and validates a ship file; errors name the file.
 pub fn load_ship(path: &Path) -> Result<Ship> {
@@ -39,6 +40,28 @@ pub fn apply_roll_damping(ship: &mut Ship, mu: Option<f64>) -> Result<()> {
         ship.roll.damping_given = true;
     }
     Ok(())
+}
+
+/// The sea state of `--hs`, the period, `--gamma` and `--spreading-n`.
+pub fn sea_state(a: &SeaArgs) -> Result<SeaState> {
+    let spectrum = stats_spectrum(a.hs, &a.period, a.gamma)?;
+    Ok(match spreading(a.spreading_n)? {
+        None => SeaState::long_crested(spectrum),
+        Some(s) => SeaState::short_crested(spectrum, s),
+    })
+}
+
+/// Speeds [kn] checked against the ship and converted to m/s; at least one.
+pub fn speeds(ship: &Ship, kn: &[f64]) -> Result<Vec<f64>> {
+    anyhow::ensure!(!kn.is_empty(), "--speeds-kn: give at least one speed");
+    kn.iter().map(|&v| speed(ship, v)).collect()
+}
+
+/// Headings [deg] from 0 (following seas) to 180 (head seas) every `step` degrees.
+pub fn heading_grid(step: f64) -> Result<Vec<f64>> {
+    let step = searisk::error::require_in("--heading-step-deg", step, 0.0, 180.0, true, "deg")?;
+    let n = (180.0 / step + 1e-9).floor() as usize;
+    Ok((0..=n).map(|i| i as f64 * step).collect())
 }
 
 /// A criteria set: a built-in name or a TOML file.

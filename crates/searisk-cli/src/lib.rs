@@ -166,11 +166,9 @@ pub struct RaoArgs {
     pub format: Format,
 }
 
-/// Arguments of `searisk stats`.
-#[derive(Args, Debug)]
-pub struct StatsArgs {
-    #[command(flatten)]
-    pub condition: ConditionArgs,
+/// One sea state, shared by `stats` and `criteria`.
+#[derive(Args, Debug, Clone)]
+pub struct SeaArgs {
     /// Significant wave height H_s [m].
     #[arg(long, value_name = "H")]
     pub hs: f64,
@@ -184,6 +182,15 @@ pub struct StatsArgs {
     /// cosⁿ spreading exponent (even, 2–100): short-crested seas. Long-crested when omitted.
     #[arg(long, value_name = "N")]
     pub spreading_n: Option<i64>,
+}
+
+/// Arguments of `searisk stats`.
+#[derive(Args, Debug)]
+pub struct StatsArgs {
+    #[command(flatten)]
+    pub condition: ConditionArgs,
+    #[command(flatten)]
+    pub sea: SeaArgs,
     /// Exposure time for extremes and counts [h].
     #[arg(long, value_name = "H", default_value_t = 1.0)]
     pub hours: f64,

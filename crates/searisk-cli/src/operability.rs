@@ -114,24 +114,8 @@ impl Study {
         speeds_kn: &[f64],
         heading_step_deg: f64,
     ) -> Result<Self> {
-        ensure!(
-            !speeds_kn.is_empty(),
-            "--speeds-kn: give at least one speed"
-        );
-        let speeds = speeds_kn
-            .iter()
-            .map(|&kn| inputs::speed(&ship, kn))
-            .collect::<Result<Vec<_>>>()?;
-        let step = require_in(
-            "--heading-step-deg",
-            heading_step_deg,
-            0.0,
-            180.0,
-            true,
-            "deg",
-        )?;
-        let n = (180.0 / step + 1e-9).floor() as usize;
-        let headings_deg = (0..=n).map(|i| i as f64 * step).collect();
+        let speeds = inputs::speeds(&ship, speeds_kn)?;
+        let headings_deg = inputs::heading_grid(heading_step_deg)?;
         let sea = SeaModel {
             period: rule,
             gamma,
