@@ -34,6 +34,7 @@ pub mod error;
 pub(crate) mod numerics;
 pub mod seakeeping;
 pub mod ship;
+pub mod signal;
 pub mod statistics;
 pub mod units;
 pub mod waves;
