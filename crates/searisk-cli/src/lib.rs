@@ -4,6 +4,7 @@
 //! Exit codes: 0 success; 1 bad input (the message names the field, the value and the allowed
 //! range); 2 usage error (unknown option, malformed argument).
 
+pub mod analyze;
 pub mod assess;
 pub mod commands;
 pub mod criteria;
@@ -11,6 +12,7 @@ pub mod inputs;
 pub mod operability;
 pub mod output;
 pub mod plot;
+pub mod records;
 pub mod validation;
 
 use std::path::PathBuf;
@@ -62,6 +64,12 @@ pub enum Command {
     /// diagrams; percentage operability over a scatter diagram.
     #[command(allow_negative_numbers = true)]
     Operability(operability::OperabilityArgs),
+    /// Spectra (Welch, scipy conventions) and statistics of a measured record.
+    #[command(allow_negative_numbers = true)]
+    Analyze(analyze::AnalyzeArgs),
+    /// Transfer function (H1) and coherence between a wave channel and a response channel.
+    #[command(name = "rao-from-records", allow_negative_numbers = true)]
+    RaoFromRecords(analyze::RaoFromRecordsArgs),
 }
 
 /// Arguments of `searisk ship`.
@@ -214,6 +222,8 @@ pub fn run() -> ExitCode {
         Command::Assess(a) => assess::run(a),
         Command::Criteria(a) => criteria::run(a),
         Command::Operability(a) => operability::run(a),
+        Command::Analyze(a) => analyze::analyze(a),
+        Command::RaoFromRecords(a) => analyze::rao_from_records(a),
     };
     match result {
         Ok(text) => {

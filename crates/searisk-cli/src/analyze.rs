@@ -1,0 +1,254 @@
+//! `searisk analyze` and `searisk rao-from-records`: spectra, statistics and transfer functions
+//! of measured records.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+use clap::Args;
+use searisk::signal::crossing::zero_crossings;
+use searisk::signal::transfer::h1;
+use searisk::signal::{welch, WelchOptions, Window};
+
+use crate::output::{header, write_atomic, Format, Table};
+use crate::plot::{self, Panel, Series};
+use crate::records::{read_record, Record};
+
+/// Record preparation shared by the record commands.
+#[derive(Args, Debug, Clone)]
+pub struct RecordArgs {
+    /// Resample to this frequency [Hz] by linear interpolation (needed for non-uniform time
+    /// stamps).
+    #[arg(long, value_name = "HZ")]
+    pub resample: Option<f64>,
+    /// Keep samples from this time [s].
+    #[arg(long, value_name = "S")]
+    pub start: Option<f64>,
+    /// Keep samples up to this time [s].
+    #[arg(long, value_name = "S")]
+    pub end: Option<f64>,
+    /// Remove each channel's least-squares line before the analysis (Welch also removes each
+    /// segment's mean, as scipy's default detrend "constant").
+    #[arg(long)]
+    pub detrend_linear: bool,
+    /// Model scale λ: Froude-scale the record to full scale (time × √λ, lengths × λ, …).
+    #[arg(long, value_name = "LAMBDA")]
+    pub scale: Option<f64>,
+    /// With --scale: the model was tested in fresh water (forces × 1025/1000).
+    #[arg(long)]
+    pub fresh_water: bool,
+}
+
+impl RecordArgs {
+    /// Reads and prepares a record.
+    pub fn load(&self, path: &std::path::Path) -> Result<Record> {
+        let mut r = read_record(path, self.resample)?;
+        r.select(self.start, self.end)?;
+        if let Some(l) = self.scale {
+            r.froude_scale(l, if self.fresh_water { 1.025 } else { 1.0 })?;
+        }
+        if self.detrend_linear {
+            r.detrend_linear();
+        }
+        Ok(r)
+    }
+
+    /// Header lines describing the preparation.
+    pub fn describe(&self, r: &Record) -> Vec<String> {
+        let n = r.channels.first().map_or(0, |c| c.values.len());
+        let mut v = vec![format!(
+            "record: {n} samples at {:.6} Hz ({:.1} s) from t = {} s",
+            r.fs,
+            n as f64 / r.fs,
+            r.t0
+        )];
+        if let Some(l) = self.scale {
+            v.push(format!(
+                "Froude-scaled from model scale 1:{l}{} (values in full-scale SI)",
+                if self.fresh_water {
+                    ", fresh to salt water"
+                } else {
+                    ""
+                }
+            ));
+        }
+        if self.detrend_linear {
+            v.push("linear trend removed per channel".into());
+        }
+        v
+    }
+}
+
+/// Arguments of `searisk analyze`.
+#[derive(Args, Debug)]
+pub struct AnalyzeArgs {
+    /// Record CSV: `time_s`, then `name[unit]` columns.
+    pub record: PathBuf,
+    /// Channels to analyse (default all).
+    #[arg(long = "channel", value_name = "NAME")]
+    pub channels: Vec<String>,
+    /// Window: flattop (the report's Appendix 1), hann (scipy's default) or boxcar.
+    #[arg(long, value_name = "W", default_value = "hann")]
+    pub window: String,
+    /// Welch segment length [samples] (scipy default 256; 50 % overlap).
+    #[arg(long, value_name = "N", default_value_t = 256)]
+    pub nperseg: usize,
+    #[command(flatten)]
+    pub prep: RecordArgs,
+    /// Output folder for psd.csv, stats.csv and psd.svg.
+    #[arg(long, value_name = "DIR", default_value = "searisk-out")]
+    pub out: PathBuf,
+    /// Format of the statistics printed on standard output.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+}
+
+/// Columns of `stats.csv` (fixed by the issue).
+pub const RECORD_STATS_COLUMNS: [&str; 9] = [
+    "channel", "mean", "std", "hm0", "h13", "tz_s", "max", "min", "unit",
+];
+
+/// `searisk analyze`.
+pub fn analyze(a: &AnalyzeArgs) -> Result<String> {
+    let r = a.prep.load(&a.record)?;
+    let window = Window::from_name(&a.window).context("--window")?;
+    anyhow::ensure!(a.nperseg >= 8, "--nperseg {}: at least 8", a.nperseg);
+    let opt = WelchOptions {
+        window,
+        nperseg: a.nperseg,
+        noverlap: None,
+    };
+    let chosen: Vec<&crate::records::Channel> = if a.channels.is_empty() {
+        r.channels.iter().collect()
+    } else {
+        a.channels
+            .iter()
+            .map(|n| r.channel(n))
+            .collect::<Result<_>>()?
+    };
+    let mut extra = a.prep.describe(&r);
+    extra.push(format!(
+        "Welch: {} window (periodic), nperseg {}, 50 % overlap, constant detrend per segment, one-sided density \
+         (scipy.signal.welch conventions)",
+        window.name(),
+        opt.nperseg.min(chosen[0].values.len())
+    ));
+    extra.push("stats: hm0 = 4 std; h13 = mean of the highest third of zero up-crossing heights; tz_s = mean \
+        zero up-crossing period".into());
+    let mut psd = Table::new(header(&extra), &["frequency_hz", "channel", "psd", "unit"]);
+    let mut stats = Table::new(header(&extra), &RECORD_STATS_COLUMNS);
+    let mut panels = Vec::new();
+    for c in &chosen {
+        let p = welch(&c.values, r.fs, &opt)?;
+        let unit = format!("{}2/Hz", c.unit);
+        for (f, v) in p.frequency.iter().zip(p.real()) {
+            psd.rows.push(vec![
+                (*f).into(),
+                c.name.clone().into(),
+                v.into(),
+                unit.clone().into(),
+            ]);
+        }
+        let s = zero_crossings(&c.values, r.fs);
+        let max = c.values.iter().cloned().fold(f64::MIN, f64::max);
+        let min = c.values.iter().cloned().fold(f64::MAX, f64::min);
+        stats.rows.push(vec![
+            c.name.clone().into(),
+            s.mean.into(),
+            s.std.into(),
+            s.hm0().into(),
+            s.h_one_third().into(),
+            s.mean_period().into(),
+            max.into(),
+            min.into(),
+            c.unit.into(),
+        ]);
+        panels.push(Panel {
+            title: c.name.clone(),
+            x_label: "frequency [Hz]".into(),
+            y_label: format!("PSD [{unit}]"),
+            series: vec![Series {
+                label: format!("Welch, {}", window.name()),
+                points: p.frequency.iter().copied().zip(p.real()).collect(),
+            }],
+        });
+    }
+    let svg = plot::panels(
+        &format!("{}: spectral density", a.record.display()),
+        &panels,
+        2,
+    )?;
+    let files = [
+        ("psd.csv", psd.csv()?),
+        ("stats.csv", stats.csv()?),
+        ("psd.svg", svg),
+    ];
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("creating output folder {}", a.out.display()))?;
+    for (name, text) in &files {
+        write_atomic(&a.out.join(name), text.as_bytes())?;
+    }
+    let mut out = stats.render(a.format)?;
+    if a.format == Format::Table {
+        out.push_str(&format!(
+            "\nwrote {} files to {}/: psd.csv, stats.csv, psd.svg\n",
+            files.len(),
+            a.out.display()
+        ));
+    }
+    Ok(out)
+}
+
+/// Arguments of `searisk rao-from-records`.
+#[derive(Args, Debug)]
+pub struct RaoFromRecordsArgs {
+    /// Record CSV.
+    pub record: PathBuf,
+    /// The wave channel (input).
+    #[arg(long, value_name = "CH")]
+    pub wave: String,
+    /// The response channel (output).
+    #[arg(long, value_name = "CH")]
+    pub response: String,
+    /// Welch segment length [samples] (50 % overlap).
+    #[arg(long, value_name = "N", default_value_t = 256)]
+    pub nperseg: usize,
+    /// Window: hann, flattop or boxcar.
+    #[arg(long, value_name = "W", default_value = "hann")]
+    pub window: String,
+    #[command(flatten)]
+    pub prep: RecordArgs,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+}
+
+/// `searisk rao-from-records`.
+pub fn rao_from_records(a: &RaoFromRecordsArgs) -> Result<String> {
+    let r = a.prep.load(&a.record)?;
+    let (x, y) = (r.channel(&a.wave)?, r.channel(&a.response)?);
+    let opt = WelchOptions {
+        window: Window::from_name(&a.window).context("--window")?,
+        nperseg: a.nperseg,
+        noverlap: None,
+    };
+    let t = h1(&x.values, &y.values, r.fs, &opt)?;
+    let mut extra = a.prep.describe(&r);
+    extra.push(format!(
+        "H1 = Pxy/Pxx of `{}` [{}] per `{}` [{}] (encounter frequency as recorded); coherence = |Pxy|^2/(Pxx Pyy); \
+         phase = response lead over the wave",
+        y.name, y.unit, x.name, x.unit
+    ));
+    let mut table = Table::new(
+        header(&extra),
+        &["frequency_hz", "amplitude", "phase_deg", "coherence"],
+    );
+    for p in &t {
+        table.rows.push(vec![
+            p.frequency.into(),
+            p.h.norm().into(),
+            p.h.arg().to_degrees().into(),
+            p.coherence.into(),
+        ]);
+    }
+    table.render(a.format)
+}

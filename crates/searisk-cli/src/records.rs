@@ -1,0 +1,360 @@
+//! Measured records: the time-series CSV format, units, resampling, window selection and Froude
+//! scaling.
+//!
+//! Format: the first column is `time_s`, then one column per channel named `name[unit]`, e.g.
+//! `heave[m]`, `pitch[deg]`, `az_fp[m/s2]`. `#` lines are comments. Values are converted to SI
+//! on reading (deg → rad, g → m/s², kN → N, …); the sampling must be uniform (to 0.1 % of the
+//! step) unless the record is resampled.
+
+use std::path::Path;
+
+use anyhow::{bail, ensure, Context, Result};
+use searisk::signal::scaling::Dimension;
+
+/// One channel, in SI units.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Channel {
+    /// Name as in the header (without the unit).
+    pub name: String,
+    /// Unit as written in the header.
+    pub unit_written: String,
+    /// SI unit of `values`.
+    pub unit: &'static str,
+    /// What it measures (for Froude scaling).
+    pub dimension: Dimension,
+    /// Samples [SI].
+    pub values: Vec<f64>,
+}
+
+/// A record: uniformly sampled channels.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Record {
+    /// Time of the first sample [s].
+    pub t0: f64,
+    /// Sampling frequency [Hz].
+    pub fs: f64,
+    /// Channels.
+    pub channels: Vec<Channel>,
+}
+
+/// A unit: its SI unit, factor to SI and dimension.
+pub fn unit(u: &str) -> Option<(&'static str, f64, Dimension)> {
+    use std::f64::consts::PI;
+    let d = PI / 180.0;
+    Some(match u {
+        "m" => ("m", 1.0, Dimension::Length),
+        "cm" => ("m", 0.01, Dimension::Length),
+        "mm" => ("m", 0.001, Dimension::Length),
+        "s" => ("s", 1.0, Dimension::Time),
+        "Hz" => ("Hz", 1.0, Dimension::Frequency),
+        "m/s" => ("m/s", 1.0, Dimension::Velocity),
+        "kn" => ("m/s", searisk::units::KNOT, Dimension::Velocity),
+        "m/s2" => ("m/s2", 1.0, Dimension::Acceleration),
+        "g" => ("m/s2", searisk::units::GRAVITY, Dimension::Acceleration),
+        "rad" => ("rad", 1.0, Dimension::Angle),
+        "deg" => ("rad", d, Dimension::Angle),
+        "rad/s" => ("rad/s", 1.0, Dimension::AngularVelocity),
+        "deg/s" => ("rad/s", d, Dimension::AngularVelocity),
+        "rad/s2" => ("rad/s2", 1.0, Dimension::AngularAcceleration),
+        "deg/s2" => ("rad/s2", d, Dimension::AngularAcceleration),
+        "Pa" => ("Pa", 1.0, Dimension::Pressure),
+        "kPa" => ("Pa", 1e3, Dimension::Pressure),
+        "bar" => ("Pa", 1e5, Dimension::Pressure),
+        "N" => ("N", 1.0, Dimension::Force),
+        "kN" => ("N", 1e3, Dimension::Force),
+        "N.m" | "Nm" => ("N.m", 1.0, Dimension::Moment),
+        "kN.m" | "kNm" => ("N.m", 1e3, Dimension::Moment),
+        "MN.m" | "MNm" => ("N.m", 1e6, Dimension::Moment),
+        "kg" => ("kg", 1.0, Dimension::Mass),
+        "t" => ("kg", 1e3, Dimension::Mass),
+        "1" | "-" => ("1", 1.0, Dimension::None),
+        _ => return None,
+    })
+}
+
+/// Known unit names, for error messages.
+pub const UNITS: &str =
+    "m, cm, mm, s, Hz, m/s, kn, m/s2, g, rad, deg, rad/s, deg/s, rad/s2, deg/s2, Pa, kPa, \
+bar, N, kN, N.m, kN.m, MN.m, kg, t, 1";
+
+fn parse_header(h: &str, col: usize, source: &str) -> Result<(String, String)> {
+    let h = h.trim();
+    let (Some(open), true) = (h.find('['), h.ends_with(']')) else {
+        bail!(
+            "{source}: column {}: `{h}` must be `name[unit]`, e.g. heave[m]",
+            col + 1
+        );
+    };
+    let name = h[..open].trim().to_string();
+    let u = h[open + 1..h.len() - 1].trim().to_string();
+    ensure!(
+        !name.is_empty(),
+        "{source}: column {}: `{h}` has no channel name",
+        col + 1
+    );
+    Ok((name, u))
+}
+
+/// Parses a record from CSV text; `source` names it in errors. `resample`: a new sampling
+/// frequency [Hz] (linear interpolation), which also accepts non-uniform time stamps.
+pub fn parse_record(text: &str, source: &str, resample: Option<f64>) -> Result<Record> {
+    let mut rdr = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let headers = rdr
+        .headers()
+        .with_context(|| format!("{source}: header"))?
+        .clone();
+    ensure!(
+        headers.get(0) == Some("time_s"),
+        "{source}: the first column must be `time_s`, found `{}`",
+        headers.get(0).unwrap_or("")
+    );
+    ensure!(headers.len() >= 2, "{source}: no channels after time_s");
+    let mut specs = Vec::new();
+    for (i, h) in headers.iter().enumerate().skip(1) {
+        let (name, u) = parse_header(h, i, source)?;
+        let Some((si, factor, dimension)) = unit(&u) else {
+            bail!("{source}: column `{h}`: unknown unit `{u}`; known units: {UNITS}");
+        };
+        ensure!(
+            !specs
+                .iter()
+                .any(|(n, ..): &(String, String, &str, f64, Dimension)| *n == name),
+            "{source}: channel `{name}` appears twice"
+        );
+        specs.push((name, u, si, factor, dimension));
+    }
+    let mut time = Vec::new();
+    let mut cols: Vec<Vec<f64>> = vec![Vec::new(); specs.len()];
+    for rec in rdr.records() {
+        let rec = rec.with_context(|| format!("{source}: malformed line"))?;
+        let line = rec.position().map_or(0, |p| p.line());
+        ensure!(
+            rec.len() == headers.len(),
+            "{source}: line {line} has {} fields, the header {}",
+            rec.len(),
+            headers.len()
+        );
+        let num = |i: usize| -> Result<f64> {
+            let s = rec.get(i).unwrap_or("");
+            let v: f64 = s.parse().with_context(|| {
+                format!(
+                    "{source}: line {line}, column `{}`: `{s}` is not a number",
+                    &headers[i]
+                )
+            })?;
+            ensure!(
+                v.is_finite(),
+                "{source}: line {line}, column `{}`: {v} (missing samples must be filled or the record cut)",
+                &headers[i]
+            );
+            Ok(v)
+        };
+        time.push(num(0)?);
+        for (j, c) in cols.iter_mut().enumerate() {
+            c.push(num(j + 1)? * specs[j].3);
+        }
+    }
+    ensure!(
+        time.len() >= 8,
+        "{source}: {} samples; a record needs at least 8",
+        time.len()
+    );
+    for (i, w) in time.windows(2).enumerate() {
+        ensure!(
+            w[1] > w[0],
+            "{source}: time_s must increase: sample {} has {} s after {} s",
+            i + 2,
+            w[1],
+            w[0]
+        );
+    }
+    let n = time.len();
+    let dt = (time[n - 1] - time[0]) / (n - 1) as f64;
+    let uniform = time
+        .windows(2)
+        .all(|w| ((w[1] - w[0]) - dt).abs() <= 1e-3 * dt);
+    let (fs, cols) = match resample {
+        Some(fs_new) => {
+            ensure!(
+                fs_new.is_finite() && fs_new > 0.0,
+                "--resample {fs_new}: must be a positive frequency [Hz]"
+            );
+            let m = ((time[n - 1] - time[0]) * fs_new).floor() as usize + 1;
+            let new_t: Vec<f64> = (0..m).map(|i| time[0] + i as f64 / fs_new).collect();
+            let cols = cols.iter().map(|c| interpolate(&time, c, &new_t)).collect();
+            (fs_new, cols)
+        }
+        None => {
+            ensure!(
+                uniform,
+                "{source}: the sampling is not uniform (steps differ from the mean {dt} s by more than 0.1 %); \
+                 give --resample HZ"
+            );
+            (1.0 / dt, cols)
+        }
+    };
+    Ok(Record {
+        t0: time[0],
+        fs,
+        channels: specs
+            .into_iter()
+            .zip(cols)
+            .map(|((name, u, si, _, dimension), values)| Channel {
+                name,
+                unit_written: u,
+                unit: si,
+                dimension,
+                values,
+            })
+            .collect(),
+    })
+}
+
+/// Linear interpolation of (t, y) at `at` (inside [t₀, t_n]).
+fn interpolate(t: &[f64], y: &[f64], at: &[f64]) -> Vec<f64> {
+    let mut j = 0;
+    at.iter()
+        .map(|&x| {
+            while j + 2 < t.len() && t[j + 1] < x {
+                j += 1;
+            }
+            let u = ((x - t[j]) / (t[j + 1] - t[j])).clamp(0.0, 1.0);
+            y[j] + u * (y[j + 1] - y[j])
+        })
+        .collect()
+}
+
+/// Reads a record file.
+pub fn read_record(path: &Path, resample: Option<f64>) -> Result<Record> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("reading record {}", path.display()))?;
+    parse_record(&text, &path.display().to_string(), resample)
+}
+
+impl Record {
+    /// Keeps the samples with start ≤ t ≤ end [s] (record time).
+    pub fn select(&mut self, start: Option<f64>, end: Option<f64>) -> Result<()> {
+        let n = self.channels[0].values.len();
+        let t = |i: usize| self.t0 + i as f64 / self.fs;
+        let i0 = start.map_or(0, |s| ((s - self.t0) * self.fs).ceil().max(0.0) as usize);
+        let i1 = end.map_or(n, |e| {
+            (((e - self.t0) * self.fs).floor() as usize + 1).min(n)
+        });
+        ensure!(
+            i1 > i0 + 8,
+            "--start/--end keep {} samples of {n} (record {} to {} s); a window needs at least 8",
+            i1.saturating_sub(i0),
+            self.t0,
+            t(n - 1)
+        );
+        let t0 = t(i0);
+        for c in &mut self.channels {
+            c.values = c.values[i0..i1].to_vec();
+        }
+        self.t0 = t0;
+        Ok(())
+    }
+
+    /// Removes each channel's least-squares straight line.
+    pub fn detrend_linear(&mut self) {
+        for c in &mut self.channels {
+            let n = c.values.len() as f64;
+            let tm = (n - 1.0) / 2.0;
+            let ym = c.values.iter().sum::<f64>() / n;
+            let (mut sxy, mut sxx) = (0.0, 0.0);
+            for (i, v) in c.values.iter().enumerate() {
+                let d = i as f64 - tm;
+                sxy += d * (v - ym);
+                sxx += d * d;
+            }
+            let slope = if sxx > 0.0 { sxy / sxx } else { 0.0 };
+            for (i, v) in c.values.iter_mut().enumerate() {
+                *v -= ym + slope * (i as f64 - tm);
+            }
+        }
+    }
+
+    /// Froude scaling from model to full scale: scale λ, density ratio ρ_ship/ρ_model. Time
+    /// stretches by √λ (so f_s shrinks by √λ); each channel by its dimension's factor.
+    pub fn froude_scale(&mut self, lambda: f64, density_ratio: f64) -> Result<()> {
+        ensure!(
+            lambda.is_finite() && lambda > 0.0,
+            "--scale {lambda}: must be positive"
+        );
+        let ts = Dimension::Time.froude_factor(lambda, density_ratio);
+        self.fs /= ts;
+        self.t0 *= ts;
+        for c in &mut self.channels {
+            let f = c.dimension.froude_factor(lambda, density_ratio);
+            c.values.iter_mut().for_each(|v| *v *= f);
+        }
+        Ok(())
+    }
+
+    /// The channel named `name`.
+    pub fn channel(&self, name: &str) -> Result<&Channel> {
+        self.channels
+            .iter()
+            .find(|c| c.name == name)
+            .with_context(|| {
+                format!(
+                    "no channel `{name}`; the record has {}",
+                    self.channels
+                        .iter()
+                        .map(|c| c.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_units_and_fails_clearly() {
+        let text = "# trial 3\ntime_s,heave[m],pitch[deg],az_fp[g]\n0,0.1,1,0.1\n0.05,0.2,2,0.2\n0.1,0.3,3,0.3\n\
+                    0.15,0.2,2,0.1\n0.2,0.1,1,0\n0.25,0,0,0\n0.3,-0.1,-1,0\n0.35,-0.2,-2,0\n0.4,0,0,0\n";
+        let r = parse_record(text, "t.csv", None).unwrap();
+        assert!((r.fs - 20.0).abs() < 1e-9);
+        let p = r.channel("pitch").unwrap();
+        assert_eq!((p.unit, p.unit_written.as_str()), ("rad", "deg"));
+        assert!((p.values[2] - 3f64.to_radians()).abs() < 1e-15);
+        assert!((r.channel("az_fp").unwrap().values[0] - 0.981).abs() < 1e-12);
+        assert!(r
+            .channel("roll")
+            .unwrap_err()
+            .to_string()
+            .contains("heave, pitch, az_fp"));
+        let err = |t: &str| parse_record(t, "t.csv", None).unwrap_err().to_string();
+        assert!(err("t,heave[m]\n0,1\n").contains("time_s"));
+        assert!(err("time_s,heave[furlong]\n0,1\n").contains("unknown unit `furlong`"));
+        assert!(err("time_s,heave\n0,1\n").contains("name[unit]"));
+        assert!(err(&text.replace("0.3,3,0.3", "x,3,0.3")).contains("line 5"));
+        assert!(err(&text.replace("0.15,0.2", "0.17,0.2")).contains("--resample"));
+        let r = parse_record(&text.replace("0.15,0.2", "0.17,0.2"), "t.csv", Some(10.0)).unwrap();
+        assert_eq!(r.channels[0].values.len(), 5);
+    }
+
+    #[test]
+    fn froude_scaling_and_selection() {
+        let mut text = String::from("time_s,heave[m],az[m/s2],m[kN.m]\n");
+        for i in 0..100 {
+            text += &format!("{},{},{},{}\n", i as f64 * 0.01, 0.01 * i as f64, 1.0, 2.0);
+        }
+        let mut r = parse_record(&text, "m.csv", None).unwrap();
+        r.froude_scale(25.0, 1.025).unwrap();
+        assert!((r.fs - 100.0 / 5.0).abs() < 1e-9);
+        assert!((r.channels[0].values[10] - 0.1 * 25.0).abs() < 1e-12);
+        assert_eq!(r.channels[1].values[0], 1.0);
+        assert!((r.channels[2].values[0] - 2000.0 * 25f64.powi(4) * 1.025).abs() < 1e-3);
+        r.select(Some(0.5), Some(1.0)).unwrap();
+        assert!(r.channels[0].values.len() > 8);
+        assert!(r.select(Some(10.0), None).is_err());
+    }
+}
