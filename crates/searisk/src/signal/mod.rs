@@ -3,7 +3,9 @@
 //! random-phase synthesis of records from a spectrum.
 
 pub mod crossing;
+pub mod fit;
 pub mod scaling;
+pub mod simulate;
 pub mod synthesis;
 pub mod transfer;
 pub mod welch;
