@@ -27,7 +27,16 @@ pub struct MeasuredChannel {
     pub power: Vec<f64>,
 }
 
-/// Predicted band powers of each response on `nbins` bins of width `df` [Hz] centred on k·Δf.
+/// Frequency bins k·Δf, k = 0…n−1, of width Δf [Hz] (those of a Welch estimate).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bins {
+    /// Width Δf [Hz].
+    pub df: f64,
+    /// Number of bins.
+    pub n: usize,
+}
+
+/// Predicted band powers of each response on the bins, at speed V [m/s] and heading ν [rad].
 pub fn binned_power(
     ship: &Ship,
     responses: &[ResponseId],
@@ -35,9 +44,9 @@ pub fn binned_power(
     grid: &FrequencyGrid,
     speed: f64,
     heading: f64,
-    df: f64,
-    nbins: usize,
+    bins: Bins,
 ) -> Vec<Vec<f64>> {
+    let (df, nbins) = (bins.df, bins.n);
     let model = ResponseModel::new(ship);
     let positions: Vec<Position> = responses
         .iter()
@@ -173,8 +182,7 @@ pub fn estimate_sea(
             &search.grid,
             speed,
             beta,
-            df,
-            nbins,
+            Bins { df, n: nbins },
         );
         Ok(misfit(measured, &p))
     };
@@ -240,8 +248,10 @@ pub fn calibrate_roll_damping(
             grid,
             speed,
             heading,
-            df,
-            measured_roll.len(),
+            Bins {
+                df,
+                n: measured_roll.len(),
+            },
         );
         Ok(measured_roll
             .iter()
