@@ -13,6 +13,7 @@ pub mod operability;
 pub mod output;
 pub mod plot;
 pub mod records;
+pub mod trials;
 pub mod validation;
 
 use std::path::PathBuf;
@@ -70,6 +71,16 @@ pub enum Command {
     /// Transfer function (H1) and coherence between a wave channel and a response channel.
     #[command(name = "rao-from-records", allow_negative_numbers = true)]
     RaoFromRecords(analyze::RaoFromRecordsArgs),
+    /// A synthetic trial record through the closed-form transfer functions (wave, heave, pitch,
+    /// roll, vertical acceleration at the points).
+    #[command(name = "simulate-record", allow_negative_numbers = true)]
+    SimulateRecord(trials::SimulateArgs),
+    /// Hold a record against the closed-form prediction: significant values and spectra.
+    #[command(allow_negative_numbers = true)]
+    Compare(trials::CompareArgs),
+    /// Estimate Hs, Tp and the relative wave heading from ship motions (wave buoy analogy).
+    #[command(name = "estimate-sea", allow_negative_numbers = true)]
+    EstimateSea(trials::EstimateArgs),
 }
 
 /// Arguments of `searisk ship`.
@@ -224,6 +235,9 @@ pub fn run() -> ExitCode {
         Command::Operability(a) => operability::run(a),
         Command::Analyze(a) => analyze::analyze(a),
         Command::RaoFromRecords(a) => analyze::rao_from_records(a),
+        Command::SimulateRecord(a) => trials::simulate_record(a),
+        Command::Compare(a) => trials::compare(a),
+        Command::EstimateSea(a) => trials::estimate(a),
     };
     match result {
         Ok(text) => {
