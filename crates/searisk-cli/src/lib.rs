@@ -6,6 +6,7 @@
 
 pub mod analyze;
 pub mod assess;
+pub mod comfort;
 pub mod commands;
 pub mod criteria;
 pub mod inputs;
@@ -81,6 +82,9 @@ pub enum Command {
     /// Estimate Hs, Tp and the relative wave heading from ship motions (wave buoy analogy).
     #[command(name = "estimate-sea", allow_negative_numbers = true)]
     EstimateSea(trials::EstimateArgs),
+    /// ISO 2631 weighted RMS, VDV, MSDV and MSI of acceleration records; band levels.
+    #[command(allow_negative_numbers = true)]
+    Comfort(comfort::ComfortArgs),
 }
 
 /// Arguments of `searisk ship`.
@@ -238,6 +242,7 @@ pub fn run() -> ExitCode {
         Command::SimulateRecord(a) => trials::simulate_record(a),
         Command::Compare(a) => trials::compare(a),
         Command::EstimateSea(a) => trials::estimate(a),
+        Command::Comfort(a) => comfort::run(a),
     };
     match result {
         Ok(text) => {

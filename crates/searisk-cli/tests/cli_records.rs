@@ -28,8 +28,23 @@ fn rows(s: &str) -> Vec<Vec<String>> {
 fn record(dir: &Path) -> String {
     let p = dir.join("trial.csv");
     let o = searisk(&[
-        "simulate-record", "--speed-kn", "20", "--heading-deg", "150", "--hs", "2.5", "--tp", "9",
-        "--duration-s", "1800", "--fs", "5", "--seed", "3", "--out", p.to_str().unwrap(),
+        "simulate-record",
+        "--speed-kn",
+        "20",
+        "--heading-deg",
+        "150",
+        "--hs",
+        "2.5",
+        "--tp",
+        "9",
+        "--duration-s",
+        "1800",
+        "--fs",
+        "5",
+        "--seed",
+        "3",
+        "--out",
+        p.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", text(&o).1);
     p.to_string_lossy().into_owned()
@@ -41,13 +56,28 @@ fn analyze_writes_scipy_style_spectra_and_statistics() {
     let rec = record(dir.path());
     let out = dir.path().join("an");
     let o = searisk(&[
-        "analyze", &rec, "--channel", "wave", "--channel", "pitch", "--window", "flattop", "--nperseg", "512",
-        "--out", out.to_str().unwrap(), "--format", "csv",
+        "analyze",
+        &rec,
+        "--channel",
+        "wave",
+        "--channel",
+        "pitch",
+        "--window",
+        "flattop",
+        "--nperseg",
+        "512",
+        "--out",
+        out.to_str().unwrap(),
+        "--format",
+        "csv",
     ]);
     let (s, e) = text(&o);
     assert!(o.status.success(), "{e}");
     let st = rows(&s);
-    assert_eq!(st[0].join(","), "channel,mean,std,hm0,h13,tz_s,max,min,unit");
+    assert_eq!(
+        st[0].join(","),
+        "channel,mean,std,hm0,h13,tz_s,max,min,unit"
+    );
     assert_eq!(st.len(), 3);
     let hm0: f64 = st[1][3].parse().unwrap();
     assert!((hm0 / 2.5 - 1.0).abs() < 0.15, "wave Hm0 {hm0}");
@@ -58,7 +88,9 @@ fn analyze_writes_scipy_style_spectra_and_statistics() {
     // 257 frequencies per channel (nperseg 512, one-sided).
     assert_eq!(p.len(), 1 + 2 * 257);
     assert!(p.iter().any(|r| r[1] == "pitch" && r[3] == "rad2/Hz"));
-    assert!(std::fs::read_to_string(out.join("psd.svg")).unwrap().starts_with("<svg"));
+    assert!(std::fs::read_to_string(out.join("psd.svg"))
+        .unwrap()
+        .starts_with("<svg"));
     // Bad input names the problem.
     let e = text(&searisk(&["analyze", &rec, "--window", "kaiser"])).1;
     assert!(e.contains("kaiser"), "{e}");
@@ -70,7 +102,18 @@ fn analyze_writes_scipy_style_spectra_and_statistics() {
 fn rao_from_records_recovers_the_heave_transfer_function() {
     let dir = tempfile::tempdir().unwrap();
     let rec = record(dir.path());
-    let o = searisk(&["rao-from-records", &rec, "--wave", "wave", "--response", "heave", "--nperseg", "512", "--format", "csv"]);
+    let o = searisk(&[
+        "rao-from-records",
+        &rec,
+        "--wave",
+        "wave",
+        "--response",
+        "heave",
+        "--nperseg",
+        "512",
+        "--format",
+        "csv",
+    ]);
     let (s, e) = text(&o);
     assert!(o.status.success(), "{e}");
     let r = rows(&s);
@@ -94,27 +137,67 @@ fn rao_from_records_recovers_the_heave_transfer_function() {
 fn estimate_sea_and_compare_against_the_known_sea() {
     let dir = tempfile::tempdir().unwrap();
     let rec = record(dir.path());
-    let o = searisk(&["estimate-sea", &rec, "--speed-kn", "20", "--heading-deg", "150", "--format", "json"]);
+    let o = searisk(&[
+        "estimate-sea",
+        &rec,
+        "--speed-kn",
+        "20",
+        "--heading-deg",
+        "150",
+        "--format",
+        "json",
+    ]);
     let (s, e) = text(&o);
     assert!(o.status.success(), "{e}");
     let j: serde_json::Value = serde_json::from_str(&s).unwrap();
-    let (hs, tp, h) = (j["hs_m"].as_f64().unwrap(), j["tp_s"].as_f64().unwrap(), j["heading_deg"].as_f64().unwrap());
-    assert!((hs / 2.5 - 1.0).abs() < 0.1 && (tp / 9.0 - 1.0).abs() < 0.1 && (h - 150.0).abs() < 15.0, "{s}");
+    let (hs, tp, h) = (
+        j["hs_m"].as_f64().unwrap(),
+        j["tp_s"].as_f64().unwrap(),
+        j["heading_deg"].as_f64().unwrap(),
+    );
+    assert!(
+        (hs / 2.5 - 1.0).abs() < 0.1 && (tp / 9.0 - 1.0).abs() < 0.1 && (h - 150.0).abs() < 15.0,
+        "{s}"
+    );
     // The port-side log puts the estimate on the port side.
-    let o = searisk(&["estimate-sea", &rec, "--speed-kn", "20", "--heading-deg", "210", "--format", "json"]);
+    let o = searisk(&[
+        "estimate-sea",
+        &rec,
+        "--speed-kn",
+        "20",
+        "--heading-deg",
+        "210",
+        "--format",
+        "json",
+    ]);
     let j: serde_json::Value = serde_json::from_str(&text(&o).0).unwrap();
     assert!((j["heading_deg"].as_f64().unwrap() - 210.0).abs() < 15.0);
     // compare with the true sea: every significant value within 15 %.
     let out = dir.path().join("cmp");
     let o = searisk(&[
-        "compare", &rec, "--speed-kn", "20", "--heading-deg", "150", "--hs", "2.5", "--tp", "9", "--out",
-        out.to_str().unwrap(), "--format", "csv",
+        "compare",
+        &rec,
+        "--speed-kn",
+        "20",
+        "--heading-deg",
+        "150",
+        "--hs",
+        "2.5",
+        "--tp",
+        "9",
+        "--out",
+        out.to_str().unwrap(),
+        "--format",
+        "csv",
     ]);
     let (s, e) = text(&o);
     assert!(o.status.success(), "{e}");
     let r = rows(&s);
-    assert_eq!(r[0].join(","), "channel,quantity,point,measured_std,predicted_std,ratio,unit");
-    assert!(r.len() >= 1 + 7);
+    assert_eq!(
+        r[0].join(","),
+        "channel,quantity,point,measured_std,predicted_std,ratio,unit"
+    );
+    assert_eq!(r.len(), 1 + 7, "header and seven response channels");
     for x in &r[1..] {
         let ratio: f64 = x[5].parse().unwrap();
         assert!((ratio - 1.0).abs() < 0.15, "{x:?}");
@@ -122,7 +205,19 @@ fn estimate_sea_and_compare_against_the_known_sea() {
     assert!(out.join("comparison.svg").exists() && out.join("comparison.csv").exists());
     // A record without response channels is refused with the names it would accept.
     let bad = dir.path().join("bad.csv");
-    std::fs::write(&bad, "time_s,sway[m]\n0,0\n0.1,1\n0.2,0\n0.3,1\n0.4,0\n0.5,1\n0.6,0\n0.7,1\n0.8,0\n").unwrap();
-    let e = text(&searisk(&["estimate-sea", bad.to_str().unwrap(), "--speed-kn", "20", "--heading-deg", "150"])).1;
+    std::fs::write(
+        &bad,
+        "time_s,sway[m]\n0,0\n0.1,1\n0.2,0\n0.3,1\n0.4,0\n0.5,1\n0.6,0\n0.7,1\n0.8,0\n",
+    )
+    .unwrap();
+    let e = text(&searisk(&[
+        "estimate-sea",
+        bad.to_str().unwrap(),
+        "--speed-kn",
+        "20",
+        "--heading-deg",
+        "150",
+    ]))
+    .1;
     assert!(e.contains("vertical_acceleration_<POINT>"), "{e}");
 }

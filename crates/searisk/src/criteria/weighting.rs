@@ -27,13 +27,20 @@ pub enum Weighting {
 }
 
 /// Constants f₁…f₆ [Hz] and Q₄, Q₅, Q₆; `None` where a factor is absent (gain 1).
-struct Constants {
-    f1: f64,
-    f2: f64,
-    f3: Option<f64>,
-    f4: f64,
-    q4: f64,
-    step: Option<(f64, f64, f64, f64)>,
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Constants {
+    /// High-pass band limit f₁ [Hz].
+    pub f1: f64,
+    /// Low-pass band limit f₂ [Hz].
+    pub f2: f64,
+    /// Transition numerator corner f₃ [Hz] (`None`: ∞).
+    pub f3: Option<f64>,
+    /// Transition corner f₄ [Hz].
+    pub f4: f64,
+    /// Transition quality Q₄.
+    pub q4: f64,
+    /// Upward step (f₅, Q₅, f₆, Q₆).
+    pub step: Option<(f64, f64, f64, f64)>,
 }
 
 impl Weighting {
@@ -50,7 +57,8 @@ impl Weighting {
         })
     }
 
-    fn constants(&self) -> Constants {
+    /// The weighting's corner frequencies and quality factors (criteria.md §1 table).
+    pub fn corners(&self) -> Constants {
         let c = |f1, f2, f3, f4, q4, step| Constants {
             f1,
             f2,
@@ -95,7 +103,7 @@ impl Weighting {
         if f <= 0.0 {
             return Complex64::new(0.0, 0.0);
         }
-        let c = self.constants();
+        let c = self.corners();
         let p = Complex64::new(0.0, 2.0 * PI * f);
         let w = |fj: f64| 2.0 * PI * fj;
         let one = Complex64::new(1.0, 0.0);

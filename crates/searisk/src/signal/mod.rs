@@ -4,6 +4,7 @@
 
 pub mod crossing;
 pub mod fit;
+pub mod human;
 pub mod scaling;
 pub mod simulate;
 pub mod synthesis;
