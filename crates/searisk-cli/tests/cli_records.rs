@@ -221,3 +221,69 @@ fn estimate_sea_and_compare_against_the_known_sea() {
     .1;
     assert!(e.contains("vertical_acceleration_<POINT>"), "{e}");
 }
+
+#[test]
+fn regular_wave_runs_are_fitted_and_referred_to_amidships() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("regular.csv");
+    // 0.2 Hz, wave 1.2 m, heave 0.9 m lagging 40°.
+    let mut s = String::from("time_s,wave[cm],heave[m]\n");
+    for i in 0..6000 {
+        let t = i as f64 / 20.0;
+        let ph = 2.0 * std::f64::consts::PI * 0.2 * t + 0.3;
+        s += &format!(
+            "{t},{},{}\n",
+            120.0 * ph.cos(),
+            0.9 * (ph - 40f64.to_radians()).cos()
+        );
+    }
+    std::fs::write(&p, s).unwrap();
+    let base = [
+        "rao-from-records",
+        p.to_str().unwrap(),
+        "--wave",
+        "wave",
+        "--response",
+        "heave",
+        "--regular",
+        "--format",
+        "csv",
+    ];
+    let o = searisk(&base);
+    let (out, e) = text(&o);
+    assert!(o.status.success(), "{e}");
+    let r = rows(&out);
+    assert_eq!(r.len(), 2);
+    let (f, a, ph, c): (f64, f64, f64, f64) = (
+        r[1][0].parse().unwrap(),
+        r[1][1].parse().unwrap(),
+        r[1][2].parse().unwrap(),
+        r[1][3].parse().unwrap(),
+    );
+    assert!(
+        (f - 0.2).abs() < 1e-4 && (a - 0.75).abs() < 1e-4 && (ph + 40.0).abs() < 0.2 && c > 0.999,
+        "{r:?}"
+    );
+    // A probe 30 m forward in head seas at 0 kn: the wave there leads the wave at amidships by
+    // k·30 m, so against the amidships wave the response lags 40° − k·30 m.
+    let o = searisk(
+        &[
+            &base[..],
+            &[
+                "--probe-x-m",
+                "30",
+                "--speed-kn",
+                "0",
+                "--heading-deg",
+                "180",
+            ],
+        ]
+        .concat(),
+    );
+    let r = rows(&text(&o).0);
+    let shifted: f64 = r[1][2].parse().unwrap();
+    let k = (2.0 * std::f64::consts::PI * 0.2f64).powi(2) / 9.81;
+    let expect = -40.0 + (k * 30.0).to_degrees();
+    let d = (shifted - expect + 180.0).rem_euclid(360.0) - 180.0;
+    assert!(d.abs() < 0.3, "{shifted} vs {expect}");
+}

@@ -40,4 +40,6 @@ pub mod units;
 pub mod waves;
 
 pub use error::{Error, Result};
+/// Complex amplitudes of transfer functions (re-exported from num-complex).
+pub use num_complex::Complex64;
 pub use ship::Ship;
