@@ -95,9 +95,14 @@ pub struct AnalyzeArgs {
     /// Welch segment length [samples] (scipy default 256; 50 % overlap).
     #[arg(long, value_name = "N", default_value_t = 256)]
     pub nperseg: usize,
+    /// Event threshold CH:LEVEL (level in the channel's unit as written): counts up-crossings
+    /// and separate peaks above it (slams from pressure or acceleration, green water from
+    /// relative motion) into events.csv. Repeatable.
+    #[arg(long = "threshold", value_name = "CH:LEVEL")]
+    pub thresholds: Vec<String>,
     #[command(flatten)]
     pub prep: RecordArgs,
-    /// Output folder for psd.csv, stats.csv and psd.svg.
+    /// Output folder for psd.csv, stats.csv, extremes.csv, events.csv and psd.svg.
     #[arg(long, value_name = "DIR", default_value = "searisk-out")]
     pub out: PathBuf,
     /// Format of the statistics printed on standard output.
@@ -139,6 +144,18 @@ pub fn analyze(a: &AnalyzeArgs) -> Result<String> {
         zero up-crossing period".into());
     let mut psd = Table::new(header(&extra), &["frequency_hz", "channel", "psd", "unit"]);
     let mut stats = Table::new(header(&extra), &RECORD_STATS_COLUMNS);
+    let mut extremes = Table::new(
+        header(&extra),
+        &[
+            "channel",
+            "waves",
+            "crest_max",
+            "crest_mpm_rayleigh",
+            "exceed_2std_observed",
+            "exceed_2std_rayleigh",
+            "unit",
+        ],
+    );
     let mut panels = Vec::new();
     for c in &chosen {
         let p = welch(&c.values, r.fs, &opt)?;
@@ -165,6 +182,21 @@ pub fn analyze(a: &AnalyzeArgs) -> Result<String> {
             min.into(),
             c.unit.into(),
         ]);
+        let n = s.waves.len();
+        let crest_max = s.waves.iter().map(|w| w.crest).fold(0.0, f64::max);
+        let (obs, ray) = s.crest_exceedance(2.0 * s.std);
+        extremes.rows.push(vec![
+            c.name.clone().into(),
+            (n as f64).into(),
+            crest_max.into(),
+            // Most probable largest of N Rayleigh crests, eq. (7.1) with N = waves.
+            (n > 1)
+                .then(|| s.std * (2.0 * (n as f64).ln()).sqrt())
+                .into(),
+            obs.into(),
+            ray.into(),
+            c.unit.into(),
+        ]);
         panels.push(Panel {
             title: c.name.clone(),
             x_label: "frequency [Hz]".into(),
@@ -180,11 +212,48 @@ pub fn analyze(a: &AnalyzeArgs) -> Result<String> {
         &panels,
         2,
     )?;
-    let files = [
+    let mut events = Table::new(
+        header(&extra),
+        &[
+            "channel",
+            "level",
+            "upcrossings",
+            "peaks_over",
+            "rate_per_hour",
+            "unit",
+        ],
+    );
+    for th in &a.thresholds {
+        let (name, level) = th
+            .rsplit_once(':')
+            .with_context(|| format!("--threshold {th}: expected CH:LEVEL"))?;
+        let level: f64 = level
+            .parse()
+            .with_context(|| format!("--threshold {th}: `{level}` is not a number"))?;
+        let c = r.channel(name)?;
+        let factor = crate::records::unit(&c.unit_written).map_or(1.0, |u| u.1);
+        let lv = level * factor;
+        let up = searisk::signal::crossing::upcrossings(&c.values, lv);
+        let peaks = searisk::signal::crossing::peaks_over(&c.values, lv);
+        let hours = c.values.len() as f64 / r.fs / 3600.0;
+        events.rows.push(vec![
+            c.name.clone().into(),
+            lv.into(),
+            (up as f64).into(),
+            (peaks as f64).into(),
+            (up as f64 / hours).into(),
+            c.unit.into(),
+        ]);
+    }
+    let mut files = vec![
         ("psd.csv", psd.csv()?),
         ("stats.csv", stats.csv()?),
+        ("extremes.csv", extremes.csv()?),
         ("psd.svg", svg),
     ];
+    if !a.thresholds.is_empty() {
+        files.push(("events.csv", events.csv()?));
+    }
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("creating output folder {}", a.out.display()))?;
     for (name, text) in &files {
@@ -193,9 +262,10 @@ pub fn analyze(a: &AnalyzeArgs) -> Result<String> {
     let mut out = stats.render(a.format)?;
     if a.format == Format::Table {
         out.push_str(&format!(
-            "\nwrote {} files to {}/: psd.csv, stats.csv, psd.svg\n",
+            "\nwrote {} files to {}/: {}\n",
             files.len(),
-            a.out.display()
+            a.out.display(),
+            files.iter().map(|f| f.0).collect::<Vec<_>>().join(", ")
         ));
     }
     Ok(out)

@@ -477,15 +477,30 @@ pub fn compare(a: &CompareArgs) -> Result<String> {
             "measured_std",
             "predicted_std",
             "ratio",
+            "measured_max",
+            "predicted_mpm",
             "unit",
         ],
     );
+    let duration = m.record.channels[0].values.len() as f64 / m.record.fs;
     let mut panels = Vec::new();
     for ((name, mc, unit), pred) in m.channels.iter().zip(&predicted) {
         let (ms, ps) = (
             mc.power.iter().sum::<f64>().sqrt(),
             pred.iter().sum::<f64>().sqrt(),
         );
+        // Largest excursion from the mean in the record, and the most probable largest (7.1)
+        // of the prediction over the record's duration, T_R from the predicted m₀ and m₂.
+        let values = &m.record.channel(name)?.values;
+        let (mean, _) = searisk::signal::crossing::mean_std(values);
+        let measured_max = values.iter().fold(0.0f64, |a, v| a.max((v - mean).abs()));
+        let m2: f64 = pred
+            .iter()
+            .enumerate()
+            .map(|(k, p)| (2.0 * std::f64::consts::PI * k as f64 * m.bins.df).powi(2) * p)
+            .sum();
+        let tz = (ps > 0.0 && m2 > 0.0).then(|| 2.0 * std::f64::consts::PI * ps / m2.sqrt());
+        let mpm = searisk::statistics::extremes::most_probable_largest(ps, tz, duration).ok();
         t.rows.push(vec![
             name.clone().into(),
             mc.response.quantity.name().into(),
@@ -493,6 +508,8 @@ pub fn compare(a: &CompareArgs) -> Result<String> {
             ms.into(),
             ps.into(),
             if ps > 0.0 { Some(ms / ps) } else { None }.into(),
+            measured_max.into(),
+            mpm.into(),
             (*unit).into(),
         ]);
         let pts = |v: &[f64]| -> Vec<(f64, f64)> {

@@ -195,12 +195,15 @@ fn estimate_sea_and_compare_against_the_known_sea() {
     let r = rows(&s);
     assert_eq!(
         r[0].join(","),
-        "channel,quantity,point,measured_std,predicted_std,ratio,unit"
+        "channel,quantity,point,measured_std,predicted_std,ratio,measured_max,predicted_mpm,unit"
     );
     assert_eq!(r.len(), 1 + 7, "header and seven response channels");
     for x in &r[1..] {
         let ratio: f64 = x[5].parse().unwrap();
         assert!((ratio - 1.0).abs() < 0.15, "{x:?}");
+        // The observed largest within ±40 % of the most probable largest (its scatter is wide).
+        let (mx, mpm): (f64, f64) = (x[6].parse().unwrap(), x[7].parse().unwrap());
+        assert!((mx / mpm - 1.0).abs() < 0.4, "{x:?}");
     }
     assert!(out.join("comparison.svg").exists() && out.join("comparison.csv").exists());
     // A record without response channels is refused with the names it would accept.
