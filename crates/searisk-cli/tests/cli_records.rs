@@ -24,7 +24,7 @@ fn rows(s: &str) -> Vec<Vec<String>> {
         .collect()
 }
 
-/// A 10-minute, 10 Hz record of the built-in ship at 20 kn in bow seas (Hs 2.5 m, Tp 9 s).
+/// A 30-minute, 5 Hz record of the built-in ship at 20 kn in bow seas (Hs 2.5 m, Tp 9 s).
 fn record(dir: &Path) -> String {
     let p = dir.join("trial.csv");
     let o = searisk(&[
@@ -91,6 +91,35 @@ fn analyze_writes_scipy_style_spectra_and_statistics() {
     assert!(std::fs::read_to_string(out.join("psd.svg"))
         .unwrap()
         .starts_with("<svg"));
+    let ex = rows(&std::fs::read_to_string(out.join("extremes.csv")).unwrap());
+    assert_eq!(
+        ex[0].join(","),
+        "channel,waves,crest_max,crest_mpm_rayleigh,exceed_2std_observed,exceed_2std_rayleigh,unit"
+    );
+    // Events above a level given in the channel's written unit (pitch in deg).
+    let o = searisk(&[
+        "analyze",
+        &rec,
+        "--channel",
+        "pitch",
+        "--threshold",
+        "pitch:1.0",
+        "--threshold",
+        "wave:1.0",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o).1);
+    let ev = rows(&std::fs::read_to_string(out.join("events.csv")).unwrap());
+    assert_eq!(
+        ev[0].join(","),
+        "channel,level,upcrossings,peaks_over,rate_per_hour,unit"
+    );
+    let level: f64 = ev[1][1].parse().unwrap();
+    assert!((level / 1f64.to_radians() - 1.0).abs() < 1e-5, "{ev:?}");
+    let n: f64 = ev[2][2].parse().unwrap();
+    let rate: f64 = ev[2][4].parse().unwrap();
+    assert!(n > 0.0 && (rate - n / 0.5).abs() < 1e-6, "{ev:?}");
     // Bad input names the problem.
     let e = text(&searisk(&["analyze", &rec, "--window", "kaiser"])).1;
     assert!(e.contains("kaiser"), "{e}");

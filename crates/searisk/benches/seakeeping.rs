@@ -102,6 +102,43 @@ fn benches(c: &mut Criterion) {
         })
     });
     group.finish();
+
+    // Record analysis (issue 6): a 20-minute, 20 Hz, 6-channel record, Welch (Hann, 2048) and
+    // zero-crossing statistics per channel, and the W_f weighting of one channel.
+    let spectrum = Spectrum::jonswap(2.5, Period::Peak(8.0), 3.3).unwrap();
+    let comps =
+        searisk::signal::synthesis::random_components(|w| spectrum.density(w), 0.1, 3.0, 1000, 1)
+            .unwrap();
+    let record: Vec<Vec<f64>> = (0..6)
+        .map(|_| searisk::signal::synthesis::synthesize(&comps, 20.0, 24_000))
+        .collect();
+    let opt = searisk::signal::WelchOptions {
+        window: searisk::signal::Window::Hann,
+        nperseg: 2048,
+        noverlap: None,
+    };
+    let mut group = c.benchmark_group("records");
+    group.bench_function("analyze_20min_20hz_6ch", |b| {
+        b.iter(|| {
+            for x in &record {
+                black_box(searisk::signal::welch(x, 20.0, &opt).unwrap());
+                black_box(searisk::signal::crossing::zero_crossings(x, 20.0));
+            }
+        })
+    });
+    group.bench_function("weight_wf_20min_20hz", |b| {
+        b.iter(|| {
+            black_box(
+                searisk::signal::human::weight_frequency_domain(
+                    &record[0],
+                    20.0,
+                    searisk::criteria::Weighting::Wf,
+                )
+                .unwrap(),
+            )
+        })
+    });
+    group.finish();
 }
 
 criterion_group!(seakeeping, benches);
