@@ -8,6 +8,7 @@ pub mod analyze;
 pub mod assess;
 pub mod comfort;
 pub mod commands;
+pub mod comparison;
 pub mod criteria;
 pub mod inputs;
 pub mod operability;

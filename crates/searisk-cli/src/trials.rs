@@ -139,6 +139,17 @@ pub fn simulate_record(a: &SimulateArgs) -> Result<String> {
         quantity: Quantity::VerticalAcceleration,
         point: Some(i),
     }));
+    // Relative motion where the ship file gives a freeboard or a local draught.
+    responses.extend(
+        (0..ship.points.len())
+            .filter(|&i| {
+                ship.points[i].freeboard.is_some() || ship.points[i].local_draught.is_some()
+            })
+            .map(|i| ResponseId {
+                quantity: Quantity::RelativeMotion,
+                point: Some(i),
+            }),
+    );
     let spec = SimulationSpec {
         speed: v,
         heading: beta,
@@ -542,9 +553,47 @@ pub fn compare(a: &CompareArgs) -> Result<String> {
         &panels,
         2,
     )?;
+    let mut files = vec![("comparison.csv", t.csv()?), ("comparison.svg", svg)];
+    if m.record.channel(&a.wave).is_ok() {
+        let chans: Vec<(String, ResponseId, &'static str)> = m
+            .channels
+            .iter()
+            .map(|(n, c, u)| (n.clone(), c.response, *u))
+            .collect();
+        let (rt, rp) = crate::comparison::rao_comparison(
+            &m.ship,
+            &m.record,
+            &a.wave,
+            &chans,
+            m.speed,
+            beta,
+            a.trial.nperseg,
+            &extra,
+        )?;
+        files.push(("rao_comparison.csv", rt.csv()?));
+        files.push((
+            "rao_comparison.svg",
+            plot::panels("Transfer functions: measured H1 and searisk", &rp, 2)?,
+        ));
+    }
+    if let Some(et) = crate::comparison::event_comparison(
+        &m.ship, &m.record, &sea, &m.grid, m.speed, beta, &extra,
+    )? {
+        files.push(("events_comparison.csv", et.csv()?));
+    }
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("creating output folder {}", a.out.display()))?;
-    write_atomic(&a.out.join("comparison.csv"), t.csv()?.as_bytes())?;
-    write_atomic(&a.out.join("comparison.svg"), svg.as_bytes())?;
-    t.render(a.format)
+    for (name, text) in &files {
+        write_atomic(&a.out.join(name), text.as_bytes())?;
+    }
+    let mut out = t.render(a.format)?;
+    if a.format == Format::Table {
+        out.push_str(&format!(
+            "\nwrote {} files to {}/: {}\n",
+            files.len(),
+            a.out.display(),
+            files.iter().map(|f| f.0).collect::<Vec<_>>().join(", ")
+        ));
+    }
+    Ok(out)
 }

@@ -226,7 +226,7 @@ fn estimate_sea_and_compare_against_the_known_sea() {
         r[0].join(","),
         "channel,quantity,point,measured_std,predicted_std,ratio,measured_max,predicted_mpm,unit"
     );
-    assert_eq!(r.len(), 1 + 7, "header and seven response channels");
+    assert_eq!(r.len(), 1 + 8, "header and eight response channels");
     for x in &r[1..] {
         let ratio: f64 = x[5].parse().unwrap();
         assert!((ratio - 1.0).abs() < 0.15, "{x:?}");
@@ -235,6 +235,28 @@ fn estimate_sea_and_compare_against_the_known_sea() {
         assert!((mx / mpm - 1.0).abs() < 0.4, "{x:?}");
     }
     assert!(out.join("comparison.svg").exists() && out.join("comparison.csv").exists());
+    // Transfer functions against the wave channel where the coherence is high, and the keel
+    // emergence rate at the FP (relative motion above its local draught) against the prediction.
+    let rao = rows(&std::fs::read_to_string(out.join("rao_comparison.csv")).unwrap());
+    let mut checked = 0;
+    for x in &rao[1..] {
+        let (f, m, p, c): (f64, f64, f64, f64) = (
+            x[1].parse().unwrap(),
+            x[3].parse().unwrap(),
+            x[4].parse().unwrap(),
+            x[5].parse().unwrap(),
+        );
+        // Where the sea has energy (encounter 0.1–0.5 Hz); beyond, the estimate rests on leakage.
+        if c > 0.95 && p > 0.0 && (0.1..0.5).contains(&f) {
+            assert!((m / p - 1.0).abs() < 0.15, "{x:?}");
+            checked += 1;
+        }
+    }
+    assert!(checked > 20, "{checked}");
+    let ev = rows(&std::fs::read_to_string(out.join("events_comparison.csv")).unwrap());
+    let em = ev.iter().find(|x| x[1] == "keel_emergence").unwrap();
+    let (m, p): (f64, f64) = (em[3].parse().unwrap(), em[4].parse().unwrap());
+    assert!(p > 0.0 && (m / p - 1.0).abs() < 0.25, "{em:?}");
     // A record without response channels is refused with the names it would accept.
     let bad = dir.path().join("bad.csv");
     std::fs::write(
