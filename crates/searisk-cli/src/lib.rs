@@ -10,6 +10,7 @@ pub mod comfort;
 pub mod commands;
 pub mod comparison;
 pub mod criteria;
+pub mod hull;
 pub mod inputs;
 pub mod operability;
 pub mod output;
@@ -86,6 +87,9 @@ pub enum Command {
     /// ISO 2631 weighted RMS, VDV, MSDV and MSI of acceleration records; band levels.
     #[command(allow_negative_numbers = true)]
     Comfort(comfort::ComfortArgs),
+    /// Hydrostatics of the ship's hull ([hull] table), and GZ in calm water or in a wave.
+    #[command(allow_negative_numbers = true)]
+    Hull(hull::HullArgs),
 }
 
 /// Arguments of `searisk ship`.
@@ -244,6 +248,7 @@ pub fn run() -> ExitCode {
         Command::Compare(a) => trials::compare(a),
         Command::EstimateSea(a) => trials::estimate(a),
         Command::Comfort(a) => comfort::run(a),
+        Command::Hull(a) => hull::run(a),
     };
     match result {
         Ok(text) => {

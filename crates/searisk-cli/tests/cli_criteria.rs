@@ -290,3 +290,68 @@ fn operability_writes_the_fixed_csv_and_polars() {
     assert!(e.contains("--steepness"), "{e}");
     assert!(!fresh.exists());
 }
+
+#[test]
+fn hull_prints_hydrostatics_and_gz() {
+    let ship = ssc3();
+    let o = searisk(&["hull", "--ship", &ship, "--format", "csv"]);
+    let (s, e) = out(&o);
+    assert!(o.status.success(), "{e}");
+    let rows = csv_rows(&s);
+    assert_eq!(rows[0].join(","), "quantity,value,unit");
+    for q in [
+        "displacement_t",
+        "lcb_m",
+        "kb_m",
+        "bm_t_m",
+        "gm_t_m",
+        "waterplane_coefficient",
+    ] {
+        assert!(rows.iter().any(|r| r[0] == q), "{q}");
+    }
+    let get = |q: &str| {
+        rows.iter().find(|r| r[0] == q).unwrap()[1]
+            .parse::<f64>()
+            .unwrap()
+    };
+    // The generated V hull has the ship's displacement and C_wp within 1 %.
+    assert!((get("displacement_t") / 1239.4 - 1.0).abs() < 0.01);
+    assert!((get("waterplane_coefficient") / 0.75 - 1.0).abs() < 0.01);
+    let dir = tempfile::tempdir().unwrap();
+    let o = searisk(&[
+        "hull",
+        "--ship",
+        &ship,
+        "--gz",
+        "--wave-length-m",
+        "88",
+        "--wave-height-m",
+        "4.4",
+        "--crest-x-m",
+        "0",
+        "--out",
+        dir.path().to_str().unwrap(),
+        "--format",
+        "csv",
+    ]);
+    let (s, e) = out(&o);
+    assert!(o.status.success(), "{e}");
+    assert!(s.contains("heel_deg,gz_m,gz_calm_m"));
+    assert!(std::fs::read_to_string(dir.path().join("gz.svg"))
+        .unwrap()
+        .starts_with("<svg"));
+    // A wave over the breaking limit is refused.
+    let o = searisk(&[
+        "hull",
+        "--ship",
+        &ship,
+        "--wave-length-m",
+        "88",
+        "--wave-height-m",
+        "20",
+        "--crest-x-m",
+        "0",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(out(&o).1.contains("wave height"));
+}

@@ -31,6 +31,7 @@
 
 pub mod criteria;
 pub mod error;
+pub mod hull;
 pub(crate) mod numerics;
 pub mod seakeeping;
 pub mod ship;

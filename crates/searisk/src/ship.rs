@@ -37,6 +37,8 @@
 use serde::Deserialize;
 
 use crate::error::{require_in, require_positive, Error, Result};
+use crate::hull::generator::{generate, Particulars};
+use crate::hull::{Hull, SectionFamily};
 use crate::seakeeping::roll::{RollHull, RollModel, RollOptions, RollSpec};
 
 mod point;
@@ -105,9 +107,30 @@ pub struct ShipFile {
     /// Roll options (`[roll]` table, optional).
     #[serde(default)]
     pub roll: RollSpec,
+    /// Hull geometry for dynamic stability (`[hull]` table, optional).
+    pub hull: Option<HullSpec>,
     /// Named points.
     #[serde(default)]
     pub point: Vec<PointSpec>,
+}
+
+/// The `[hull]` table: exactly one of an offsets file and a generator.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HullSpec {
+    /// Offsets CSV (`x_m,z_m,y_m`), relative to the ship file's folder.
+    pub offsets_file: Option<String>,
+    /// Generator from the main particulars: `box`, `round-bilge`, `hard-chine` or `v`.
+    pub generator: Option<String>,
+}
+
+/// Where the hull geometry comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum HullSource {
+    /// An offsets file (path as written, relative to the ship file).
+    Offsets(String),
+    /// Generated from the main particulars.
+    Generator(SectionFamily),
 }
 
 /// Which Smith correction factor κ the vertical model uses (closed-form.md §2, Option).
@@ -166,6 +189,8 @@ pub struct Ship {
     pub smith_factor: SmithFactor,
     /// Roll options (`[roll]`): natural period, viscous and quadratic damping.
     pub roll: RollOptions,
+    /// Hull geometry source (`[hull]`), if given.
+    pub hull: Option<HullSource>,
     /// Named points.
     pub points: Vec<Point>,
 }
@@ -359,6 +384,26 @@ impl Ship {
             g,
             smith_factor: file.model.smith_factor.unwrap_or_default(),
             roll: RollOptions::from_spec(&file.roll, waterplane_coefficient * breadth / draught)?,
+            hull: match &file.hull {
+                None => None,
+                Some(h) => Some(match (&h.offsets_file, &h.generator) {
+                    (Some(f), None) => HullSource::Offsets(f.clone()),
+                    (None, Some(g)) => {
+                        if depth.is_none() {
+                            return Err(Error::Missing {
+                                field: "ship.depth_m".into(),
+                                hint: "hull.generator builds the topsides up to the depth".into(),
+                            });
+                        }
+                        HullSource::Generator(SectionFamily::from_name(g)?)
+                    }
+                    _ => {
+                        return Err(Error::Inconsistent(
+                            "[hull] needs exactly one of offsets_file and generator".into(),
+                        ))
+                    }
+                }),
+            },
             points,
         })
     }
@@ -380,6 +425,31 @@ impl Ship {
             },
             &self.roll,
         )
+    }
+
+    /// The generated hull of a `[hull] generator = …` ship (offsets files are read by the
+    /// caller and parsed with [`crate::hull::offsets::parse_offsets`]).
+    pub fn generated_hull(&self) -> Result<Option<Hull>> {
+        let Some(HullSource::Generator(family)) = &self.hull else {
+            return Ok(None);
+        };
+        let depth = self.depth.ok_or_else(|| Error::Missing {
+            field: "ship.depth_m".into(),
+            hint: "hull.generator builds the topsides up to the depth".into(),
+        })?;
+        generate(
+            &Particulars {
+                length: self.lpp,
+                breadth: self.breadth,
+                draught: self.draught,
+                depth,
+                deck_breadth: self.breadth_moulded.unwrap_or(self.breadth),
+                block_coefficient: self.block_coefficient,
+                waterplane_coefficient: self.waterplane_coefficient,
+            },
+            *family,
+        )
+        .map(Some)
     }
 
     /// Displaced volume ∇ = Δ/ρ [m³].
