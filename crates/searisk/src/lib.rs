@@ -29,6 +29,7 @@
 //! assert!(heave > 0.0 && heave < 2.0);
 //! ```
 
+pub mod broaching;
 pub mod criteria;
 pub mod error;
 pub mod hull;

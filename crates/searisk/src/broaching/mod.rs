@@ -1,0 +1,5 @@
+//! Dynamic stability in following and quartering seas: surf-riding thresholds (IMO second-
+//! generation intact stability criteria, Melnikov's method) and the time integration the
+//! broaching models use.
+
+pub mod integrate;
