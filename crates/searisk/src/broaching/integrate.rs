@@ -61,7 +61,10 @@ impl<const N: usize, D: Dynamics<N>> ODE<f64, [f64; N]> for Wrap<'_, N, D> {
     }
 }
 
-struct Stop<'a, const N: usize>(&'a dyn Fn(f64, &[f64; N]) -> f64);
+/// A stop condition g(t, y): the run ends where it first crosses zero.
+pub type StopFn<'a, const N: usize> = &'a dyn Fn(f64, &[f64; N]) -> f64;
+
+struct Stop<'a, const N: usize>(StopFn<'a, N>);
 
 impl<const N: usize> Event<f64, [f64; N]> for Stop<'_, N> {
     fn config(&self) -> EventConfig {
@@ -79,9 +82,9 @@ pub fn integrate<const N: usize, D: Dynamics<N>>(
     t1: f64,
     y0: [f64; N],
     settings: &Settings,
-    stop: Option<&dyn Fn(f64, &[f64; N]) -> f64>,
+    stop: Option<StopFn<'_, N>>,
 ) -> Result<Trajectory<N>> {
-    if !(t1 > t0) || !t0.is_finite() || !t1.is_finite() {
+    if t1 <= t0 || !t0.is_finite() || !t1.is_finite() {
         return Err(Error::Inconsistent(format!(
             "integration from {t0} s to {t1} s"
         )));
