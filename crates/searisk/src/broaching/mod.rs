@@ -3,3 +3,4 @@
 //! broaching models use.
 
 pub mod integrate;
+pub mod surf_riding;
