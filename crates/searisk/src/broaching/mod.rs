@@ -3,4 +3,5 @@
 //! broaching models use.
 
 pub mod integrate;
+pub mod sgisc;
 pub mod surf_riding;

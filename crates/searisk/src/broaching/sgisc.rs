@@ -1,0 +1,207 @@
+//! IMO second-generation intact stability criteria, surf-riding/broaching, Level 2
+//! (broaching.md §1.2): C = Σ_{H_s,T_z} W(H_s, T_z) Σ_i Σ_j w_ij C2_ij ≤ R_SR = 0.005.
+//!
+//! - Local-wave grid: r = λ/L on 1.0…3.0 (Δr = 0.025, 80 cells), s = H/λ on 0.03…0.15
+//!   (Δs = 0.0012, 100 cells). **Decision:** the nodes are the cell mid-points (the Circular's
+//!   choice is [to verify]), so the cells tile the stated ranges exactly.
+//! - C2_ij = 1 when the ship's Froude number exceeds Fn_cr(r_i, s_j) (Melnikov, §1.3).
+//! - w_ij = p(R, τ)·Lτ/(√2 H_s)·Δs Δr from the Longuet-Higgins (1983) joint density of wave
+//!   height and period, p(R, τ) = 𝓛(ν)(2/(√π ν))(R²/τ²) exp{−R²[1 + (1 − 1/τ)²/ν²]},
+//!   𝓛(ν) = 2/(1 + (1 + ν²)^{−½}), with R = √2 H/H_s, τ = √(2πλ/g)/T₀₁, T₀₁ = 1.086 T_z and
+//!   ν = 0.425 [to verify]. The grid sum is not renormalised.
+
+use crate::error::{Error, Result};
+
+/// R_SR of the criterion.
+pub const R_SR: f64 = 0.005;
+/// Spectral bandwidth ν of the ITTC spectrum in the weights.
+pub const NU: f64 = 0.425;
+
+/// The (r, s) grid: (r_i, s_j) cell mid-points and cell sizes.
+pub fn grid() -> (Vec<f64>, Vec<f64>, f64, f64) {
+    let (dr, ds) = (0.025, 0.0012);
+    let r = (0..80).map(|i| 1.0 + (i as f64 + 0.5) * dr).collect();
+    let s = (0..100).map(|j| 0.03 + (j as f64 + 0.5) * ds).collect();
+    (r, s, dr, ds)
+}
+
+/// The Longuet-Higgins (1983) joint density of normalised height R and period τ.
+pub fn longuet_higgins(r: f64, tau: f64, nu: f64) -> f64 {
+    if r <= 0.0 || tau <= 0.0 {
+        return 0.0;
+    }
+    let l = 2.0 / (1.0 + 1.0 / (1.0 + nu * nu).sqrt());
+    let e = 1.0 + (1.0 - 1.0 / tau).powi(2) / (nu * nu);
+    l * 2.0 / (std::f64::consts::PI.sqrt() * nu) * r * r / (tau * tau) * (-r * r * e).exp()
+}
+
+/// Weight w_ij of the local wave (s, r) of cell size `(Δs, Δr)` in the sea state (H_s, T_z) for
+/// ship length L [m].
+pub fn weight(s: f64, r: f64, hs: f64, tz: f64, length: f64, g: f64, (ds, dr): (f64, f64)) -> f64 {
+    let lambda = r * length;
+    let big_r = std::f64::consts::SQRT_2 * s * lambda / hs;
+    let tau = (2.0 * std::f64::consts::PI * lambda / g).sqrt() / (1.086 * tz);
+    longuet_higgins(big_r, tau, NU) * length * tau / (std::f64::consts::SQRT_2 * hs) * ds * dr
+}
+
+/// One sea state of the scatter table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeaCell {
+    /// H_s [m].
+    pub hs: f64,
+    /// T_z [s].
+    pub tz: f64,
+    /// Weight W (any scale; normalised by the total).
+    pub weight: f64,
+}
+
+/// The Level 2 result.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Level2 {
+    /// C.
+    pub c: f64,
+    /// C ≤ R_SR.
+    pub pass: bool,
+    /// Fn_cr on the grid: `fn_cr[i][j]` for r_i, s_j.
+    pub fn_cr: Vec<Vec<f64>>,
+}
+
+/// C for a ship of length L [m] at Froude number `froude`, with Fn_cr(r, s) from `critical`
+/// and the scatter table `sea` (weights normalised to sum 1).
+pub fn level2(
+    froude: f64,
+    length: f64,
+    g: f64,
+    sea: &[SeaCell],
+    mut critical: impl FnMut(f64, f64) -> Result<f64>,
+) -> Result<Level2> {
+    let total: f64 = sea.iter().map(|c| c.weight).sum();
+    if total.is_nan()
+        || total <= 0.0
+        || sea
+            .iter()
+            .any(|c| !(c.hs > 0.0 && c.tz > 0.0 && c.weight >= 0.0))
+    {
+        return Err(Error::Inconsistent(
+            "the scatter table needs positive Hs and Tz and non-negative weights with a positive total".into(),
+        ));
+    }
+    let (r, s, dr, ds) = grid();
+    let fn_cr = r
+        .iter()
+        .map(|&ri| {
+            s.iter()
+                .map(|&sj| critical(ri, sj))
+                .collect::<Result<Vec<_>>>()
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let mut c = 0.0;
+    for cell in sea {
+        let mut inner = 0.0;
+        for (i, &ri) in r.iter().enumerate() {
+            for (j, &sj) in s.iter().enumerate() {
+                if froude > fn_cr[i][j] {
+                    inner += weight(sj, ri, cell.hs, cell.tz, length, g, (ds, dr));
+                }
+            }
+        }
+        c += cell.weight / total * inner;
+    }
+    Ok(Level2 {
+        c,
+        pass: c <= R_SR,
+        fn_cr,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_joint_density_integrates_to_one() {
+        // τ ∈ (0, 1) directly and τ ∈ (1, ∞) through u = 1/τ (the density falls only as τ⁻²).
+        let (n, m) = (800, 800);
+        let hr = 6.0 / n as f64;
+        let h = 1.0 / m as f64;
+        let mut sum = 0.0;
+        for i in 0..n {
+            let r = (i as f64 + 0.5) * hr;
+            for j in 0..m {
+                let x = (j as f64 + 0.5) * h;
+                sum += (longuet_higgins(r, x, NU) + longuet_higgins(r, 1.0 / x, NU) / (x * x))
+                    * hr
+                    * h;
+            }
+        }
+        assert!((sum - 1.0).abs() < 2e-3, "{sum}");
+    }
+
+    #[test]
+    fn weights_over_the_whole_plane_are_the_density_and_the_grid_holds_part_of_it() {
+        // Changing variables (s, r) → (R, τ) keeps the mass: the weights summed over a wide
+        // (s, r) plane equal the density integrated over the image of that plane in (R, τ).
+        let (l, g, hs, tz) = (50.0, 9.81, 3.0, 7.0);
+        let (nr, ns, rmax, smax) = (1200, 600, 12.0, 0.3);
+        let (dr, ds) = (rmax / nr as f64, smax / ns as f64);
+        let mut wide = 0.0;
+        for i in 0..nr {
+            for j in 0..ns {
+                wide += weight(
+                    (j as f64 + 0.5) * ds,
+                    (i as f64 + 0.5) * dr,
+                    hs,
+                    tz,
+                    l,
+                    g,
+                    ds,
+                    dr,
+                );
+            }
+        }
+        let t01 = 1.086 * tz;
+        let tau_max = (2.0 * std::f64::consts::PI * rmax * l / g).sqrt() / t01;
+        let (nt, nq) = (2000, 2000);
+        let ht = tau_max / nt as f64;
+        let mut image = 0.0;
+        for i in 0..nt {
+            let tau = (i as f64 + 0.5) * ht;
+            let r = g * (tau * t01).powi(2) / (2.0 * std::f64::consts::PI * l);
+            let r_max = std::f64::consts::SQRT_2 * smax * r * l / hs;
+            let hq = r_max / nq as f64;
+            for j in 0..nq {
+                image += longuet_higgins((j as f64 + 0.5) * hq, tau, NU) * hq * ht;
+            }
+        }
+        assert!((wide / image - 1.0).abs() < 5e-3, "{wide} vs {image}");
+        assert!(wide > 0.5 && wide < 1.0);
+        let always = level2(
+            1.0,
+            l,
+            g,
+            &[SeaCell {
+                hs,
+                tz,
+                weight: 1.0,
+            }],
+            |_, _| Ok(0.0),
+        )
+        .unwrap();
+        assert!(always.c > 0.0 && always.c < wide);
+        let never = level2(
+            0.1,
+            l,
+            g,
+            &[SeaCell {
+                hs,
+                tz,
+                weight: 1.0,
+            }],
+            |_, _| Ok(0.5),
+        )
+        .unwrap();
+        assert_eq!(never.c, 0.0);
+        assert!(never.pass && !always.pass || always.c <= R_SR);
+        assert!(level2(0.3, l, g, &[], |_, _| Ok(0.5)).is_err());
+    }
+}
