@@ -154,8 +154,7 @@ mod tests {
                     tz,
                     l,
                     g,
-                    ds,
-                    dr,
+                    (ds, dr),
                 );
             }
         }
