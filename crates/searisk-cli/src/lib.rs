@@ -16,6 +16,7 @@ pub mod operability;
 pub mod output;
 pub mod plot;
 pub mod records;
+pub mod sgisc;
 pub mod trials;
 pub mod validation;
 
@@ -90,6 +91,9 @@ pub enum Command {
     /// Hydrostatics of the ship's hull ([hull] table), and GZ in calm water or in a wave.
     #[command(allow_negative_numbers = true)]
     Hull(hull::HullArgs),
+    /// IMO second-generation intact stability checks (surf-riding/broaching).
+    #[command(subcommand)]
+    Sgisc(sgisc::SgiscCommand),
 }
 
 /// Arguments of `searisk ship`.
@@ -249,6 +253,7 @@ pub fn run() -> ExitCode {
         Command::EstimateSea(a) => trials::estimate(a),
         Command::Comfort(a) => comfort::run(a),
         Command::Hull(a) => hull::run(a),
+        Command::Sgisc(c) => sgisc::run(c),
     };
     match result {
         Ok(text) => {

@@ -355,3 +355,54 @@ fn hull_prints_hydrostatics_and_gz() {
     assert_eq!(o.status.code(), Some(1));
     assert!(out(&o).1.contains("wave height"));
 }
+
+#[test]
+fn sgisc_surf_riding_gives_both_levels() {
+    let ship = ssc3();
+    let dir = tempfile::tempdir().unwrap();
+    let sc = dir.path().join("scatter.csv");
+    std::fs::write(
+        &sc,
+        "hs_m,tz_s,probability\n1.5,6.5,0.4\n2.5,7.5,0.4\n4.0,8.5,0.2\n",
+    )
+    .unwrap();
+    let o = searisk(&[
+        "sgisc",
+        "surf-riding",
+        "--ship",
+        &ship,
+        "--scatter",
+        sc.to_str().unwrap(),
+        "--out",
+        dir.path().to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    let (s, e) = out(&o);
+    assert!(o.status.success(), "{e}");
+    let j: serde_json::Value = serde_json::from_str(&s).unwrap();
+    // 38 kn on 88 m: Fn 0.665 > 0.3 and L < 200 m.
+    assert!((j["level1"]["fn"].as_f64().unwrap() - 0.6653).abs() < 1e-3);
+    assert_eq!(j["level1"]["vulnerable"], true);
+    let c = j["level2"]["c"].as_f64().unwrap();
+    assert!(c > 0.0 && c < 1.0);
+    assert_eq!(j["level2"]["pass"].as_bool().unwrap(), c <= 0.005);
+    let grid = std::fs::read_to_string(dir.path().join("fn_cr.csv")).unwrap();
+    assert_eq!(csv_rows(&grid).len(), 1 + 80 * 100);
+    // A slower service speed passes Level 1; without a scatter table Level 2 says why.
+    let o = searisk(&[
+        "sgisc",
+        "surf-riding",
+        "--ship",
+        &ship,
+        "--speed-kn",
+        "15",
+        "--format",
+        "json",
+    ]);
+    let j: serde_json::Value = serde_json::from_str(&out(&o).0).unwrap();
+    assert_eq!(j["level1"]["vulnerable"], false);
+    assert!(
+        j["level2"]["c"].is_null() && j["level2"]["note"].as_str().unwrap().contains("scatter")
+    );
+}

@@ -36,6 +36,8 @@
 
 use serde::Deserialize;
 
+use crate::broaching::propulsion::PropulsionSpec;
+use crate::broaching::surf_riding::SurgeModel;
 use crate::error::{require_in, require_positive, Error, Result};
 use crate::hull::generator::{generate, Particulars};
 use crate::hull::{Hull, SectionFamily};
@@ -109,6 +111,8 @@ pub struct ShipFile {
     pub roll: RollSpec,
     /// Hull geometry for dynamic stability (`[hull]` table, optional).
     pub hull: Option<HullSpec>,
+    /// Calm-water surge model for surf-riding (`[propulsion]`, optional).
+    pub propulsion: Option<PropulsionSpec>,
     /// Named points.
     #[serde(default)]
     pub point: Vec<PointSpec>,
@@ -191,6 +195,8 @@ pub struct Ship {
     pub roll: RollOptions,
     /// Hull geometry source (`[hull]`), if given.
     pub hull: Option<HullSource>,
+    /// Surge model (`[propulsion]`), if given.
+    pub propulsion: Option<SurgeModel>,
     /// Named points.
     pub points: Vec<Point>,
 }
@@ -384,6 +390,11 @@ impl Ship {
             g,
             smith_factor: file.model.smith_factor.unwrap_or_default(),
             roll: RollOptions::from_spec(&file.roll, waterplane_coefficient * breadth / draught)?,
+            propulsion: file
+                .propulsion
+                .as_ref()
+                .map(|p| p.model(displacement))
+                .transpose()?,
             hull: match &file.hull {
                 None => None,
                 Some(h) => Some(match (&h.offsets_file, &h.generator) {

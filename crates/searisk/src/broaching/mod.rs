@@ -3,5 +3,6 @@
 //! broaching models use.
 
 pub mod integrate;
+pub mod propulsion;
 pub mod sgisc;
 pub mod surf_riding;

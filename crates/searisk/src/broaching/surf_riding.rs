@@ -27,13 +27,14 @@ pub fn surge_force_amplitude(
     wave_height: f64,
 ) -> Result<f64> {
     let lambda = require_positive("wave length", wave_length, "m")?;
+    // The Level 2 grid reaches H/λ = 0.15, past the breaking limit 1/7: allowed up to 0.2λ.
     let h = require_in(
         "wave height",
         wave_height,
         0.0,
-        lambda / 7.0,
+        0.2 * lambda,
         false,
-        "m (0 to λ/7)",
+        "m (0 to 0.2 λ)",
     )?;
     let k = 2.0 * std::f64::consts::PI / lambda;
     let w = hull.station_weights();

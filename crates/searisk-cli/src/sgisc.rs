@@ -1,0 +1,181 @@
+//! `searisk sgisc surf-riding`: the IMO second-generation surf-riding/broaching check, Level 1
+//! and Level 2, for a ship file with `[hull]` and `[propulsion]`.
+
+use std::path::PathBuf;
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, Subcommand};
+use searisk::broaching::sgisc::{grid, level2, SeaCell, R_SR};
+use searisk::broaching::surf_riding::{
+    level1_vulnerable, melnikov_threshold, surge_force_amplitude,
+};
+
+use crate::output::{header, write_atomic, Format, Table};
+
+/// `searisk sgisc` subcommands.
+#[derive(Subcommand, Debug)]
+pub enum SgiscCommand {
+    /// Surf-riding/broaching (IMO MSC.1/Circ.1652 [to verify]): Level 1 and Level 2.
+    #[command(name = "surf-riding", allow_negative_numbers = true)]
+    SurfRiding(SurfRidingArgs),
+}
+
+/// Arguments of `searisk sgisc surf-riding`.
+#[derive(Args, Debug)]
+pub struct SurfRidingArgs {
+    /// Ship file with [hull] and [propulsion] (Level 2).
+    #[arg(long, value_name = "FILE")]
+    pub ship: PathBuf,
+    /// Speed [kn]; default the ship file's service_speed_kn.
+    #[arg(long, value_name = "V")]
+    pub speed_kn: Option<f64>,
+    /// Scatter table CSV `hs_m,tz_s,probability` for Level 2 (the Circular's North Atlantic table
+    /// is not built in yet).
+    #[arg(long, value_name = "FILE")]
+    pub scatter: Option<PathBuf>,
+    /// Output folder for fn_cr.csv (the critical Froude number on the Level 2 grid).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+}
+
+/// `searisk sgisc …`.
+pub fn run(c: &SgiscCommand) -> Result<String> {
+    match c {
+        SgiscCommand::SurfRiding(a) => surf_riding(a),
+    }
+}
+
+fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
+    let ship = crate::inputs::load_ship(&a.ship)?;
+    let v = match (a.speed_kn, ship.service_speed) {
+        (Some(kn), _) => crate::inputs::speed(&ship, kn)?,
+        (None, Some(v)) => v,
+        (None, None) => bail!("give --speed-kn or service_speed_kn in the ship file"),
+    };
+    let l = ship.lpp;
+    let froude = ship.froude(v);
+    let vulnerable = level1_vulnerable(l, froude);
+    // Level 2 needs the hull, the surge model and a scatter table.
+    let mut reason = None;
+    let mut result = None;
+    match (&ship.hull, &ship.propulsion, &a.scatter) {
+        (None, ..) => reason = Some("no [hull] table in the ship file".to_string()),
+        (_, None, _) => reason = Some("no [propulsion] table in the ship file".to_string()),
+        (Some(_), Some(model), scatter) => {
+            let hull = crate::hull::load_hull(&ship, &a.ship)?;
+            let critical = |r: f64, s: f64| -> searisk::Result<f64> {
+                let lambda = r * l;
+                let f = surge_force_amplitude(&hull, ship.rho, ship.g, lambda, s * lambda)?;
+                Ok(melnikov_threshold(model, f, lambda, l, ship.g)?.froude)
+            };
+            let sea: Vec<SeaCell> = match scatter {
+                Some(p) => crate::operability::read_scatter(p)?
+                    .into_iter()
+                    .map(|c| SeaCell {
+                        hs: c.hs,
+                        tz: c.tz,
+                        weight: c.probability,
+                    })
+                    .collect(),
+                None => Vec::new(),
+            };
+            if sea.is_empty() {
+                reason = Some(
+                    "no scatter table: give --scatter FILE (hs_m,tz_s,probability); the Circular's table is not \
+                     built in yet"
+                        .into(),
+                );
+                // The Fn_cr grid alone is still useful.
+                if let Some(dir) = &a.out {
+                    let (rs, ss, _, _) = grid();
+                    let mut t =
+                        Table::new(header(&[]), &["lambda_over_l", "h_over_lambda", "fn_cr"]);
+                    for r in &rs {
+                        for s in &ss {
+                            t.rows
+                                .push(vec![(*r).into(), (*s).into(), critical(*r, *s)?.into()]);
+                        }
+                    }
+                    std::fs::create_dir_all(dir)
+                        .with_context(|| format!("creating {}", dir.display()))?;
+                    write_atomic(&dir.join("fn_cr.csv"), t.csv()?.as_bytes())?;
+                }
+            } else {
+                let r2 = level2(froude, l, ship.g, &sea, critical)?;
+                if let Some(dir) = &a.out {
+                    let (rs, ss, _, _) = grid();
+                    let mut t =
+                        Table::new(header(&[]), &["lambda_over_l", "h_over_lambda", "fn_cr"]);
+                    for (i, r) in rs.iter().enumerate() {
+                        for (j, s) in ss.iter().enumerate() {
+                            t.rows
+                                .push(vec![(*r).into(), (*s).into(), r2.fn_cr[i][j].into()]);
+                        }
+                    }
+                    std::fs::create_dir_all(dir)
+                        .with_context(|| format!("creating {}", dir.display()))?;
+                    write_atomic(&dir.join("fn_cr.csv"), t.csv()?.as_bytes())?;
+                }
+                result = Some(r2);
+            }
+        }
+    }
+    let json = serde_json::json!({
+        "ship": ship.name,
+        "speed_kn": searisk::units::ms_to_knots(v),
+        "level1": { "vulnerable": vulnerable, "fn": froude, "length_m": l,
+                    "rule": "not vulnerable if L > 200 m or Fn <= 0.3" },
+        "level2": {
+            "c": result.as_ref().map(|r| r.c),
+            "pass": result.as_ref().map(|r| r.pass),
+            "r_sr": R_SR,
+            "evaluated": result.is_some(),
+            "note": reason,
+            "method": "Melnikov critical Fn (Sakai & Umeda) on r 1-3, s 0.03-0.15 cell mid-points; Longuet-Higgins weights, nu 0.425",
+        },
+    });
+    if a.format == Format::Json {
+        return Ok(format!("{}\n", serde_json::to_string_pretty(&json)?));
+    }
+    let mut t = Table::new(
+        header(&[format!(
+            "ship: {}; IMO SGISC surf-riding/broaching",
+            ship.name
+        )]),
+        &["level", "quantity", "value", "verdict"],
+    );
+    t.rows.push(vec![
+        "1".into(),
+        "fn".into(),
+        froude.into(),
+        if vulnerable {
+            "vulnerable"
+        } else {
+            "not vulnerable"
+        }
+        .into(),
+    ]);
+    match &result {
+        Some(r) => t.rows.push(vec![
+            "2".into(),
+            "c".into(),
+            r.c.into(),
+            if r.pass {
+                "pass (C <= 0.005)"
+            } else {
+                "fail (C > 0.005)"
+            }
+            .into(),
+        ]),
+        None => t.rows.push(vec![
+            "2".into(),
+            "c".into(),
+            None::<f64>.into(),
+            reason.unwrap_or_default().into(),
+        ]),
+    }
+    t.render(a.format)
+}

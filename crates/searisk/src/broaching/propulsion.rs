@@ -1,0 +1,105 @@
+//! The `[propulsion]` table of the ship file: the calm-water surge model of the surf-riding
+//! check (broaching.md §1.2).
+//!
+//! ```toml
+//! [propulsion]
+//! thrust_tau0 = 7670.0                        # T_e = τ₀n² + τ₁un + τ₂u² [N], n in 1/s, u in m/s
+//! thrust_tau1 = 0.0
+//! thrust_tau2 = -400.0
+//! resistance_coefficients = [0.0, 1620.0]     # r₁…r₅ of R(u) = Σ r_m u^m [N]
+//! added_mass_fraction = 0.1                   # m_x/m (default 0.1)
+//! ```
+//!
+//! For a waterjet, fit the same quadratic to the jet's thrust–speed map at constant impeller
+//! speed (broaching.md §1.2); the threshold algebra is unchanged.
+
+use serde::Deserialize;
+
+use super::surf_riding::{SurgeModel, Thrust};
+use crate::error::{require_in, Error, Result};
+
+/// The `[propulsion]` table as written.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PropulsionSpec {
+    /// τ₀ [N·s²].
+    pub thrust_tau0: f64,
+    /// τ₁ [N·s²/m].
+    pub thrust_tau1: f64,
+    /// τ₂ [N·s²/m²].
+    pub thrust_tau2: f64,
+    /// r₁…r₅ (one to five values).
+    pub resistance_coefficients: Vec<f64>,
+    /// m_x/m.
+    pub added_mass_fraction: Option<f64>,
+}
+
+impl PropulsionSpec {
+    /// The surge model for a ship of displacement Δ [kg]; errors name the key.
+    pub fn model(&self, displacement: f64) -> Result<SurgeModel> {
+        let tau0 = require_in(
+            "propulsion.thrust_tau0",
+            self.thrust_tau0,
+            0.0,
+            f64::INFINITY,
+            true,
+            "N·s² (> 0)",
+        )?;
+        for (k, v) in [
+            ("thrust_tau1", self.thrust_tau1),
+            ("thrust_tau2", self.thrust_tau2),
+        ] {
+            if !v.is_finite() {
+                return Err(Error::out_of_range(
+                    format!("propulsion.{k}"),
+                    v,
+                    "a finite value",
+                ));
+            }
+        }
+        let n = self.resistance_coefficients.len();
+        if n == 0 || n > 5 {
+            return Err(Error::Inconsistent(format!(
+                "propulsion.resistance_coefficients has {n} values; give r1 … r5 (1 to 5 values)"
+            )));
+        }
+        let mut r = [0.0; 5];
+        for (i, v) in self.resistance_coefficients.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(Error::out_of_range(
+                    format!("propulsion.resistance_coefficients[{i}]"),
+                    *v,
+                    "finite",
+                ));
+            }
+            r[i] = *v;
+        }
+        let mx = require_in(
+            "propulsion.added_mass_fraction",
+            self.added_mass_fraction.unwrap_or(0.1),
+            0.0,
+            1.0,
+            false,
+            "of the mass",
+        )?;
+        let model = SurgeModel {
+            mass: displacement * (1.0 + mx),
+            thrust: Thrust {
+                tau0,
+                tau1: self.thrust_tau1,
+                tau2: self.thrust_tau2,
+            },
+            resistance: r,
+        };
+        // The resistance must be positive at forward speed.
+        for u in [1.0, 5.0, 10.0, 20.0] {
+            if model.resistance(u) <= 0.0 {
+                return Err(Error::Inconsistent(format!(
+                    "propulsion.resistance_coefficients give R({u} m/s) = {} N; the resistance must be positive",
+                    model.resistance(u)
+                )));
+            }
+        }
+        Ok(model)
+    }
+}
