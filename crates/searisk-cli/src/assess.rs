@@ -411,6 +411,12 @@ pub fn run(a: &AssessArgs) -> Result<String> {
                 .map_or("nothing", |c| study.set.criteria[c].name.as_str())
         ));
     }
+    out.push('\n');
+    let ship_path = a.ship.as_deref().unwrap_or(std::path::Path::new("."));
+    for line in crate::sgisc::assess_lines(ship, ship_path)? {
+        out.push_str(&line);
+        out.push('\n');
+    }
     out.push_str(&format!(
         "\nwrote {} files to {}/: {}\n",
         files.len(),

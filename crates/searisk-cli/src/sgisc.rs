@@ -179,3 +179,50 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
     }
     t.render(a.format)
 }
+
+/// Lines for `assess`: Level 1 at the service speed and the Melnikov critical speeds in waves
+/// of steepness 1/20 over λ/L = 1…3, when the ship has a hull and a surge model.
+pub fn assess_lines(ship: &searisk::Ship, ship_path: &std::path::Path) -> Result<Vec<String>> {
+    let mut lines =
+        vec!["surf-riding/broaching (IMO SGISC, docs/dynamic-stability.md):".to_string()];
+    let Some(v) = ship.service_speed else {
+        lines.push("  no service_speed_kn in the ship file".into());
+        return Ok(lines);
+    };
+    let froude = ship.froude(v);
+    lines.push(format!(
+        "  Level 1 at {:.1} kn: Fn {froude:.3} -> {}",
+        searisk::units::ms_to_knots(v),
+        if level1_vulnerable(ship.lpp, froude) {
+            "vulnerable (Fn > 0.3, L <= 200 m)"
+        } else {
+            "not vulnerable"
+        }
+    ));
+    let (Some(model), Some(_)) = (&ship.propulsion, &ship.hull) else {
+        lines.push("  Level 2 needs [hull] and [propulsion] in the ship file".into());
+        return Ok(lines);
+    };
+    let hull = crate::hull::load_hull(ship, ship_path)?;
+    let mut parts = Vec::new();
+    for r in [1.0, 1.5, 2.0, 3.0] {
+        let lambda = r * ship.lpp;
+        let f = surge_force_amplitude(&hull, ship.rho, ship.g, lambda, lambda / 20.0)?;
+        let c = melnikov_threshold(model, f, lambda, ship.lpp, ship.g)?;
+        parts.push(format!(
+            "lambda/L {r}: {:.1} kn (Fn {:.3})",
+            searisk::units::ms_to_knots(c.speed),
+            c.froude
+        ));
+    }
+    lines.push(format!(
+        "  surf-riding possible above (H/lambda 1/20, Melnikov): {}",
+        parts.join("; ")
+    ));
+    lines.push(
+        "  propulsion coefficients of the built-in ship are ESTIMATED; Level 2 C needs a scatter table: \
+         searisk sgisc surf-riding --scatter FILE"
+            .into(),
+    );
+    Ok(lines)
+}

@@ -238,6 +238,10 @@ fn assess_writes_its_files_and_a_summary() {
         1 + 52
     );
     assert!(rest.contains("nordforsk-fast-craft") && rest.contains("limited by"));
+    assert!(
+        rest.contains("surf-riding") && rest.contains("Level 1"),
+        "{rest}"
+    );
     for f in [
         "summary.csv",
         "stats.csv",
