@@ -12,7 +12,7 @@ use searisk::signal::transfer::{
 use searisk::signal::{welch, WelchOptions, Window};
 
 use crate::inputs;
-use crate::output::{header, write_atomic, Format, Table};
+use crate::output::{header, write_files, Format, Table};
 use crate::plot::{self, Panel, Series};
 use crate::records::{read_record, Record};
 
@@ -254,21 +254,7 @@ pub fn analyze(a: &AnalyzeArgs) -> Result<String> {
     if !a.thresholds.is_empty() {
         files.push(("events.csv", events.csv()?));
     }
-    std::fs::create_dir_all(&a.out)
-        .with_context(|| format!("creating output folder {}", a.out.display()))?;
-    for (name, text) in &files {
-        write_atomic(&a.out.join(name), text.as_bytes())?;
-    }
-    let mut out = stats.render(a.format)?;
-    if a.format == Format::Table {
-        out.push_str(&format!(
-            "\nwrote {} files to {}/: {}\n",
-            files.len(),
-            a.out.display(),
-            files.iter().map(|f| f.0).collect::<Vec<_>>().join(", ")
-        ));
-    }
-    Ok(out)
+    write_files(&a.out, &files, stats.render(a.format)?, a.format)
 }
 
 /// Arguments of `searisk rao-from-records`.

@@ -219,8 +219,7 @@ pub const RAO_COLUMNS: [&str; 7] = [
 
 /// Where a response is evaluated: its point, or amidships for heave, pitch, roll and VBM.
 pub fn response_position(ship: &Ship, r: &ResponseId) -> Position {
-    r.point
-        .map_or(Position::default(), |i| (&ship.points[i]).into())
+    r.position(ship)
 }
 
 /// The `rao` columns from `omega_rad_s` on for one response at one frequency at the

@@ -2,7 +2,7 @@
 //! against the closed form, and event rates from relative-motion records against (7.2)/(7.3).
 
 use anyhow::Result;
-use searisk::seakeeping::{Position, Quantity, ResponseId, ResponseModel};
+use searisk::seakeeping::{Quantity, ResponseId, ResponseModel};
 use searisk::signal::crossing::upcrossings;
 use searisk::signal::transfer::{absolute_frequencies, h1};
 use searisk::signal::{WelchOptions, Window};
@@ -55,9 +55,7 @@ pub fn rao_comparison(
     let mut panels = Vec::new();
     for (name, r, unit) in channels {
         let y = &record.channel(name)?.values;
-        let pos = r
-            .point
-            .map_or(Position::default(), |i| (&ship.points[i]).into());
+        let pos = r.position(ship);
         let (mut meas, mut pred) = (Vec::new(), Vec::new());
         for p in h1(x, y, record.fs, &opt)? {
             let we = 2.0 * std::f64::consts::PI * p.frequency;

@@ -212,6 +212,30 @@ impl Table {
     }
 }
 
+/// Writes each (name, text) into `dir` atomically (creating it), and appends a "wrote …" line
+/// to `out` for the table format.
+pub fn write_files(
+    dir: &Path,
+    files: &[(&str, String)],
+    mut out: String,
+    format: Format,
+) -> Result<String> {
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("creating output folder {}", dir.display()))?;
+    for (name, text) in files {
+        write_atomic(&dir.join(name), text.as_bytes())?;
+    }
+    if format == Format::Table {
+        out.push_str(&format!(
+            "\nwrote {} files to {}/: {}\n",
+            files.len(),
+            dir.display(),
+            files.iter().map(|f| f.0).collect::<Vec<_>>().join(", ")
+        ));
+    }
+    Ok(out)
+}
+
 /// Writes `contents` to `path` through a temporary file in the same folder and a rename, so a
 /// failed run never leaves half a file.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {

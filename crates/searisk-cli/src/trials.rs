@@ -20,7 +20,7 @@ use searisk::Ship;
 
 use crate::analyze::RecordArgs;
 use crate::inputs::{self, OmegaRange};
-use crate::output::{header, write_atomic, Format, Table};
+use crate::output::{header, write_atomic, write_files, Format, Table};
 use crate::plot::{self, Panel, Series};
 use crate::records::Record;
 use crate::RollArgs;
@@ -296,6 +296,18 @@ fn search(t: &TrialArgs, grid: &FrequencyGrid) -> Result<SeaSearch> {
     })
 }
 
+/// The wave buoy analogy on the measured response channels.
+fn estimate_from_motions(m: &Measured, t: &TrialArgs) -> Result<searisk::signal::fit::SeaEstimate> {
+    let measured: Vec<MeasuredChannel> = m.channels.iter().map(|c| c.1.clone()).collect();
+    Ok(estimate_sea(
+        &m.ship,
+        &measured,
+        m.bins.df,
+        m.speed,
+        &search(t, &m.grid)?,
+    )?)
+}
+
 /// Arguments of `searisk estimate-sea`.
 #[derive(Args, Debug)]
 pub struct EstimateArgs {
@@ -314,14 +326,7 @@ pub struct EstimateArgs {
 pub fn estimate(a: &EstimateArgs) -> Result<String> {
     let logged = inputs::heading(a.heading_deg)?;
     let m = measure(&a.trial)?;
-    let measured: Vec<MeasuredChannel> = m.channels.iter().map(|c| c.1.clone()).collect();
-    let e = estimate_sea(
-        &m.ship,
-        &measured,
-        m.bins.df,
-        m.speed,
-        &search(&a.trial, &m.grid)?,
-    )?;
+    let e = estimate_from_motions(&m, &a.trial)?;
     let mut heading = e.heading.to_degrees();
     if logged.sin() < 0.0 {
         heading = 360.0 - heading;
@@ -430,14 +435,7 @@ pub fn compare(a: &CompareArgs) -> Result<String> {
             )
         }
         _ => {
-            let measured: Vec<MeasuredChannel> = m.channels.iter().map(|c| c.1.clone()).collect();
-            let e = estimate_sea(
-                &m.ship,
-                &measured,
-                m.bins.df,
-                m.speed,
-                &search(&a.trial, &m.grid)?,
-            )?;
+            let e = estimate_from_motions(&m, &a.trial)?;
             (
                 e.hs,
                 e.tp,
@@ -581,19 +579,5 @@ pub fn compare(a: &CompareArgs) -> Result<String> {
     )? {
         files.push(("events_comparison.csv", et.csv()?));
     }
-    std::fs::create_dir_all(&a.out)
-        .with_context(|| format!("creating output folder {}", a.out.display()))?;
-    for (name, text) in &files {
-        write_atomic(&a.out.join(name), text.as_bytes())?;
-    }
-    let mut out = t.render(a.format)?;
-    if a.format == Format::Table {
-        out.push_str(&format!(
-            "\nwrote {} files to {}/: {}\n",
-            files.len(),
-            a.out.display(),
-            files.iter().map(|f| f.0).collect::<Vec<_>>().join(", ")
-        ));
-    }
-    Ok(out)
+    write_files(&a.out, &files, t.render(a.format)?, a.format)
 }

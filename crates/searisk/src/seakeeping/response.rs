@@ -208,6 +208,15 @@ impl Position {
     }
 }
 
+impl ResponseId {
+    /// Where the response is evaluated on `ship`: its point, or amidships on the waterline for
+    /// heave, pitch, roll and VBM.
+    pub fn position(&self, ship: &Ship) -> Position {
+        self.point
+            .map_or(Position::default(), |i| (&ship.points[i]).into())
+    }
+}
+
 impl From<&crate::ship::Point> for Position {
     fn from(p: &crate::ship::Point) -> Self {
         Position {

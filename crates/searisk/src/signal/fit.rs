@@ -48,13 +48,7 @@ pub fn binned_power(
 ) -> Vec<Vec<f64>> {
     let (df, nbins) = (bins.df, bins.n);
     let model = ResponseModel::new(ship);
-    let positions: Vec<Position> = responses
-        .iter()
-        .map(|r| {
-            r.point
-                .map_or(Position::default(), |i| (&ship.points[i]).into())
-        })
-        .collect();
+    let positions: Vec<Position> = responses.iter().map(|r| r.position(ship)).collect();
     let mut out = vec![vec![0.0; nbins]; responses.len()];
     let dirs = sea.direction_weights();
     for (&omega, &wq) in grid.omega().iter().zip(grid.weight()) {

@@ -51,13 +51,7 @@ pub fn simulate(
     let (lo, hi) = spec.omega_range;
     require_in("simulation lower frequency", lo, 0.0, hi, true, "rad/s")?;
     let model = ResponseModel::new(ship);
-    let positions: Vec<Position> = responses
-        .iter()
-        .map(|r| {
-            r.point
-                .map_or(Position::default(), |i| (&ship.points[i]).into())
-        })
-        .collect();
+    let positions: Vec<Position> = responses.iter().map(|r| r.position(ship)).collect();
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
     let dw = (hi - lo) / spec.components as f64;
     let mut wave = Vec::new();

@@ -140,13 +140,7 @@ impl ShortTerm {
             .zip(grid.weight())
             .map(|(&w, &c)| c * sea.spectrum.density(w))
             .collect();
-        let positions: Vec<Position> = responses
-            .iter()
-            .map(|r| {
-                r.point
-                    .map_or(Position::default(), |i| (&ship.points[i]).into())
-            })
-            .collect();
+        let positions: Vec<Position> = responses.iter().map(|r| r.position(ship)).collect();
         let mut distinct: Vec<Position> = Vec::new();
         let mut slot = Vec::with_capacity(positions.len());
         // Each position and its mirror (y → −y), for the folded heading grid.
