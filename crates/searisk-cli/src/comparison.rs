@@ -77,10 +77,13 @@ pub fn rao_comparison(
                 p.coherence.into(),
                 format!("{unit}/m").into(),
             ]);
-            if p.coherence > 0.5 {
-                meas.push((p.frequency, p.h.norm()));
+            // Plot up to 1 Hz of encounter frequency, where ship motions live.
+            if p.frequency <= 1.0 {
+                if p.coherence > 0.5 {
+                    meas.push((p.frequency, p.h.norm()));
+                }
+                pred.push((p.frequency, phi));
             }
-            pred.push((p.frequency, phi));
         }
         panels.push(Panel {
             title: format!("{name} per wave"),
@@ -88,12 +91,12 @@ pub fn rao_comparison(
             y_label: format!("[{unit}/m]"),
             series: vec![
                 Series {
-                    label: "measured H1 (coherence > 0.5)".into(),
-                    points: meas,
-                },
-                Series {
                     label: "searisk".into(),
                     points: pred,
+                },
+                Series {
+                    label: "measured H1 (coherence > 0.5)".into(),
+                    points: meas,
                 },
             ],
         });

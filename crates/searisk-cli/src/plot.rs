@@ -94,6 +94,7 @@ pub fn panels(title: &str, panels: &[Panel], cols: usize) -> Result<String> {
                 .configure_mesh()
                 .x_desc(p.x_label.as_str())
                 .y_desc(p.y_label.as_str())
+                .y_label_formatter(&|v| crate::output::format_num(*v))
                 .light_line_style(WHITE.mix(0.0))
                 .draw()
                 .map_err(err)?;
