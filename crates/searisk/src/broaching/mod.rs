@@ -2,7 +2,9 @@
 //! generation intact stability criteria, Melnikov's method) and the time integration the
 //! broaching models use.
 
+pub mod gz_table;
 pub mod integrate;
 pub mod propulsion;
 pub mod sgisc;
 pub mod surf_riding;
+pub mod wave_forces;

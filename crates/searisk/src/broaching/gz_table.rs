@@ -1,0 +1,119 @@
+//! GZ in a regular wave as a table over heel φ and the wave's phase along the ship, for the
+//! time-domain models: computed once from the hull (Froude–Krylov, free sinkage,
+//! `Hull::gz`), then interpolated bilinearly, periodic in the phase and odd in φ.
+//!
+//! The table is for the wave length *along the ship*: at heading χ a caller passes λ/|cos χ|
+//! (the usual simplification for GZ in oblique following seas).
+
+use crate::error::Result;
+use crate::hull::stability::WaveProfile;
+use crate::hull::Hull;
+
+/// GZ(φ, phase) [m] for one wave.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GzTable {
+    heels: Vec<f64>,
+    phases: usize,
+    /// `gz[i][j]` at heel i with amidships j/phases of a wave length behind the crest.
+    gz: Vec<Vec<f64>>,
+}
+
+impl GzTable {
+    /// The table for a hull with KG [m], wave length λ along the ship and height H [m], at
+    /// heels 0…φ_max [rad] in `n_heel` steps and `phases` crest positions over one λ.
+    pub fn new(
+        hull: &Hull,
+        kg: f64,
+        wave_length: f64,
+        wave_height: f64,
+        phi_max: f64,
+        n_heel: usize,
+        phases: usize,
+    ) -> Result<Self> {
+        let volume = hull.hydrostatics(1.0).volume;
+        let heels: Vec<f64> = (0..=n_heel)
+            .map(|i| phi_max * i as f64 / n_heel as f64)
+            .collect();
+        let mut gz = Vec::with_capacity(heels.len());
+        for &phi in &heels {
+            let mut row = Vec::with_capacity(phases);
+            for j in 0..phases {
+                // Amidships j/phases of a wave length behind the crest.
+                let crest = -wave_length * j as f64 / phases as f64;
+                let w = WaveProfile::new(wave_length, wave_height, crest)?;
+                row.push(hull.gz(phi, kg, volume, Some(&w))?);
+            }
+            gz.push(row);
+        }
+        Ok(GzTable { heels, phases, gz })
+    }
+
+    /// GZ [m] at heel φ [rad] with amidships `phase` wave lengths behind the crest (any real;
+    /// periodic).
+    pub fn gz(&self, phi: f64, phase: f64) -> f64 {
+        let s = phi.signum();
+        let a = phi.abs();
+        let n = self.heels.len() - 1;
+        let step = self.heels[n] / n as f64;
+        let fi = (a / step).min(n as f64 - 1e-12);
+        let i = fi.floor() as usize;
+        let ti = fi - i as f64;
+        let fp = phase.rem_euclid(1.0) * self.phases as f64;
+        let j = (fp.floor() as usize) % self.phases;
+        let tj = fp - fp.floor();
+        let j1 = (j + 1) % self.phases;
+        let v = |ii: usize, jj: usize| self.gz[ii][jj];
+        let i1 = (i + 1).min(n);
+        let g = (1.0 - ti) * ((1.0 - tj) * v(i, j) + tj * v(i, j1))
+            + ti * ((1.0 - tj) * v(i1, j) + tj * v(i1, j1));
+        s * g
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::hull::generator::{generate, Particulars, SectionFamily};
+
+    #[test]
+    fn table_reproduces_direct_gz_at_nodes_and_between_them() {
+        let p = Particulars {
+            length: 88.0,
+            breadth: 14.2,
+            draught: 2.6,
+            depth: 10.7,
+            deck_breadth: 17.1,
+            block_coefficient: 0.372,
+            waterplane_coefficient: 0.75,
+        };
+        let h = generate(&p, SectionFamily::V).unwrap();
+        let (lam, hh, kg) = (88.0, 4.4, 6.5);
+        let t = GzTable::new(&h, kg, lam, hh, 60f64.to_radians(), 30, 24).unwrap();
+        let vol = h.hydrostatics(1.0).volume;
+        let direct = |phi: f64, phase: f64| {
+            let w = WaveProfile::new(lam, hh, -phase * lam).unwrap();
+            h.gz(phi, kg, vol, Some(&w)).unwrap()
+        };
+        // Nodes.
+        for (phi, j) in [
+            (10f64.to_radians(), 0),
+            (30f64.to_radians(), 6),
+            (50f64.to_radians(), 13),
+        ] {
+            let ph = j as f64 / 24.0;
+            assert!((t.gz(phi, ph) - direct(phi, ph)).abs() < 1e-9);
+        }
+        // Between nodes: within 2 % of the GZ scale.
+        let scale = direct(30f64.to_radians(), 0.0).abs();
+        for (phi, ph) in [(11.3f64.to_radians(), 0.13), (27.7f64.to_radians(), 0.61)] {
+            assert!(
+                (t.gz(phi, ph) - direct(phi, ph)).abs() < 0.02 * scale,
+                "{phi} {ph}"
+            );
+        }
+        // Odd in heel, periodic in phase.
+        assert!((t.gz(-0.3, 0.2) + t.gz(0.3, 0.2)).abs() < 1e-12);
+        assert!((t.gz(0.3, 1.2) - t.gz(0.3, 0.2)).abs() < 1e-9);
+        assert!(t.gz(0.0, 0.4).abs() < 1e-12);
+    }
+}

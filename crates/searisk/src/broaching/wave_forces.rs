@@ -1,0 +1,176 @@
+//! Froude–Krylov wave forces on the hull in following and quartering seas, for the broaching
+//! models (broaching.md §3.2, slender body, pressure attenuated at half the sectional draught):
+//!
+//! X_W = −ρgka cos χ ∫ S(x) C₁(x) sin k(ξ_G + x cos χ) dx,
+//! Y_W = ρgka sin χ ∫ S(x) C₁(x) sin k(ξ_G + x cos χ) dx,
+//! N_W = ρgka sin χ ∫ x S(x) C₁(x) sin k(ξ_G + x cos χ) dx,
+//! K_W = −z_S·Y_W (the sway force acting at the sections' centroid height z_S below the CoG),
+//!
+//! with a = H/2, C₁ = e^{−kd(x)/2}, S the submerged sectional area, d the sectional draught, χ
+//! the heading from the wave direction (0 = waves from dead astern) and ξ_G the centre of
+//! gravity's position from a trough in the wave frame. Only the Froude–Krylov part: the
+//! diffraction terms (sectional added mass and damping, [to verify] in broaching.md) are not
+//! included. Signs in project axes (x forward, y to port, z up) with χ positive turning the bow
+//! to port are [to verify against the primary text] as the reference says; the symmetry
+//! properties are tested.
+
+use crate::hull::Hull;
+
+/// Wave forces [N] and moments [N·m] on the hull.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WaveLoads {
+    /// Surge force X_W [N].
+    pub surge: f64,
+    /// Sway force Y_W [N].
+    pub sway: f64,
+    /// Roll moment K_W [N·m].
+    pub roll: f64,
+    /// Yaw moment N_W [N·m].
+    pub yaw: f64,
+}
+
+/// The sectional data the wave forces need, computed once per hull.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WaveForceModel {
+    /// (x, S·Δx weight, d, z_centroid − KG) per station.
+    stations: Vec<(f64, f64, f64, f64)>,
+    rho_g: f64,
+}
+
+impl WaveForceModel {
+    /// From a hull in water of density ρ with gravity g and a centre of gravity KG [m] above
+    /// the baseline.
+    pub fn new(hull: &Hull, rho: f64, g: f64, kg: f64) -> Self {
+        let w = hull.station_weights();
+        let stations = hull
+            .sections
+            .iter()
+            .zip(&w)
+            .map(|(s, &wi)| {
+                let a = s.submerged(0.0, hull.draught);
+                let zmin = s.points.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+                let zc = a.centroid().map_or(hull.draught, |c| c.1);
+                (s.x, a.area * wi, (hull.draught - zmin).max(0.0), zc - kg)
+            })
+            .collect();
+        WaveForceModel {
+            stations,
+            rho_g: rho * g,
+        }
+    }
+
+    /// Loads in a regular wave of length λ and height H [m] at heading χ [rad] with the centre
+    /// of gravity at ξ_G [m] from a trough.
+    pub fn loads(&self, wave_length: f64, wave_height: f64, chi: f64, xi_g: f64) -> WaveLoads {
+        let k = 2.0 * std::f64::consts::PI / wave_length;
+        let a = 0.5 * wave_height;
+        let (sc, cc) = chi.sin_cos();
+        let (mut i0, mut i1, mut iz) = (0.0, 0.0, 0.0);
+        for &(x, sw, d, dz) in &self.stations {
+            let v = sw * (-0.5 * k * d).exp() * (k * (xi_g + x * cc)).sin();
+            i0 += v;
+            i1 += x * v;
+            iz += dz * v;
+        }
+        let f = self.rho_g * k * a;
+        WaveLoads {
+            surge: -f * cc * i0,
+            sway: f * sc * i0,
+            yaw: f * sc * i1,
+            roll: -f * sc * iz,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::broaching::surf_riding::surge_force_amplitude;
+    use crate::hull::generator::{generate, Particulars, SectionFamily};
+    use crate::hull::Section;
+    use std::f64::consts::PI;
+
+    fn boxhull(l: f64, b: f64, d: f64) -> Hull {
+        let s = (0..=200)
+            .map(|i| {
+                Section::from_half(
+                    -l / 2.0 + l * i as f64 / 200.0,
+                    &[(b / 2.0, 0.0), (b / 2.0, 2.0 * d)],
+                )
+            })
+            .collect();
+        Hull::new(s, d).unwrap()
+    }
+
+    #[test]
+    fn following_seas_give_the_surge_force_alone() {
+        let p = Particulars {
+            length: 88.0,
+            breadth: 14.2,
+            draught: 2.6,
+            depth: 10.7,
+            deck_breadth: 17.1,
+            block_coefficient: 0.372,
+            waterplane_coefficient: 0.75,
+        };
+        let h = generate(&p, SectionFamily::V).unwrap();
+        let m = WaveForceModel::new(&h, 1025.0, 9.81, 6.5);
+        let (lam, hh) = (1.5 * 88.0, 1.5 * 88.0 / 20.0);
+        let f = surge_force_amplitude(&h, 1025.0, 9.81, lam, hh).unwrap();
+        let mut peak: f64 = 0.0;
+        for i in 0..72 {
+            let xi = lam * i as f64 / 72.0;
+            let w = m.loads(lam, hh, 0.0, xi);
+            assert!(
+                w.sway.abs() < 1e-6 * f && w.yaw.abs() < 1e-6 * f * 88.0 && w.roll.abs() < 1e-6 * f
+            );
+            assert!(w.surge.abs() <= f * (1.0 + 1e-9));
+            peak = peak.max(w.surge.abs());
+        }
+        // The surge force sweeps its amplitude f over a wave length.
+        assert!((peak / f - 1.0).abs() < 0.01, "{peak} vs {f}");
+    }
+
+    #[test]
+    fn box_in_oblique_seas_matches_the_closed_form() {
+        // Box L × B × d: ∫ sin k(ξ + x c) dx and ∫ x sin k(ξ + x c) dx in closed form (c = cos χ).
+        let (l, b, d, rho, g) = (60.0, 10.0, 3.0, 1025.0, 9.81);
+        let h = boxhull(l, b, d);
+        let m = WaveForceModel::new(&h, rho, g, 3.0);
+        let (lam, hh, chi, xi) = (90.0, 4.0, 30f64.to_radians(), 17.0);
+        let k = 2.0 * PI / lam;
+        let (sc, c) = chi.sin_cos();
+        let q = k * c;
+        let i0 = 2.0 * (k * xi).sin() * (q * l / 2.0).sin() / q;
+        // ∫ x sin(kξ + q x) dx over ±L/2 = 2 cos(kξ)[sin(qL/2)/q² − (L/2)cos(qL/2)/q].
+        let i1 = 2.0
+            * (k * xi).cos()
+            * ((q * l / 2.0).sin() / (q * q) - (l / 2.0) * (q * l / 2.0).cos() / q);
+        let f = rho * g * k * hh / 2.0 * b * d * (-k * d / 2.0).exp();
+        let w = m.loads(lam, hh, chi, xi);
+        assert!(
+            (w.surge / (-f * c * i0) - 1.0).abs() < 1e-3,
+            "{} vs {}",
+            w.surge,
+            -f * c * i0
+        );
+        assert!((w.sway / (f * sc * i0) - 1.0).abs() < 1e-3);
+        assert!(
+            (w.yaw / (f * sc * i1) - 1.0).abs() < 1e-3,
+            "{} vs {}",
+            w.yaw,
+            f * sc * i1
+        );
+        // The centroid of the box sections is d/2 above the keel, KG = 3: lever −1.5 m.
+        assert!((w.roll / (-(-1.5) * w.sway) - 1.0).abs() < 1e-9);
+        // Mirror heading: sway, yaw and roll change sign, surge does not.
+        let mirror = m.loads(lam, hh, -chi, xi);
+        assert!((mirror.surge - w.surge).abs() < 1e-6 * w.surge.abs());
+        assert!((mirror.sway + w.sway).abs() < 1e-6 * w.sway.abs());
+        assert!((mirror.yaw + w.yaw).abs() < 1e-6 * w.yaw.abs());
+        // Beam seas: no surge, all sections in phase.
+        let beam = m.loads(lam, hh, PI / 2.0, xi);
+        assert!(beam.surge.abs() < 1e-6 * beam.sway.abs());
+        assert!((beam.sway - f * l * (k * xi).sin()).abs() < 1e-3 * f * l);
+    }
+}
