@@ -90,18 +90,39 @@ impl Hull {
                 phi.to_degrees()
             )));
         }
-        for _ in 0..100 {
-            let mid = 0.5 * (lo + hi);
-            if immersed(self, phi, mid, wave).0 < volume {
-                lo = mid;
+        // V(h) − ∇ increases with h: Illinois regula falsi on the bracket (a few iterations
+        // instead of bisection's forty), to 1e-10 relative in volume.
+        let f = |h: f64| immersed(self, phi, h, wave).0 - volume;
+        let (mut flo, mut fhi) = (f(lo), f(hi));
+        let mut side = 0;
+        let mut h = 0.5 * (lo + hi);
+        for _ in 0..200 {
+            h = if fhi != flo {
+                (lo * fhi - hi * flo) / (fhi - flo)
             } else {
-                hi = mid;
-            }
-            if hi - lo < 1e-10 {
+                0.5 * (lo + hi)
+            };
+            let fh = f(h);
+            if fh.abs() <= 1e-10 * volume || hi - lo < 1e-12 {
                 break;
             }
+            if fh < 0.0 {
+                lo = h;
+                flo = fh;
+                if side == -1 {
+                    fhi *= 0.5;
+                }
+                side = -1;
+            } else {
+                hi = h;
+                fhi = fh;
+                if side == 1 {
+                    flo *= 0.5;
+                }
+                side = 1;
+            }
         }
-        let (v, sy, sz) = immersed(self, phi, 0.5 * (lo + hi), wave);
+        let (v, sy, sz) = immersed(self, phi, h, wave);
         let (s, c) = phi.sin_cos();
         let eta_b = (sy * c - sz * s) / v;
         Ok(-kg * s - eta_b)
