@@ -7,4 +7,5 @@ pub mod integrate;
 pub mod propulsion;
 pub mod sgisc;
 pub mod surf_riding;
+pub mod surge_map;
 pub mod wave_forces;
