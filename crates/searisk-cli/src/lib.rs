@@ -17,6 +17,7 @@ pub mod output;
 pub mod plot;
 pub mod records;
 pub mod sgisc;
+pub mod surf_map;
 pub mod trials;
 pub mod validation;
 
@@ -94,6 +95,10 @@ pub enum Command {
     /// IMO second-generation intact stability checks (surf-riding/broaching).
     #[command(subcommand)]
     Sgisc(sgisc::SgiscCommand),
+    /// Where the ship surf-rides in following seas: simulated zones over H/λ × Fn at one λ/L,
+    /// with the Melnikov threshold.
+    #[command(name = "surf-riding-map", allow_negative_numbers = true)]
+    SurfRidingMap(surf_map::SurfMapArgs),
 }
 
 /// Arguments of `searisk ship`.
@@ -254,6 +259,7 @@ pub fn run() -> ExitCode {
         Command::Comfort(a) => comfort::run(a),
         Command::Hull(a) => hull::run(a),
         Command::Sgisc(c) => sgisc::run(c),
+        Command::SurfRidingMap(a) => surf_map::run(a),
     };
     match result {
         Ok(text) => {

@@ -200,6 +200,87 @@ fn nice_step(x: f64) -> f64 {
     }
 }
 
+/// Colours of map zones, by index (none, surf-riding, broaching, capsize).
+const ZONE_COLOURS: [RGBColor; 4] = [
+    RGBColor(235, 235, 235),
+    RGBColor(120, 170, 230),
+    RGBColor(245, 170, 90),
+    RGBColor(215, 60, 50),
+];
+
+/// A map of zones on a regular (x, y) grid: one cell per (x, y, zone index) of size dx × dy,
+/// a legend of the zone names, and overlaid lines.
+pub fn zone_map(
+    title: &str,
+    labels: (&str, &str),
+    cells: &[(f64, f64, usize)],
+    (dx, dy): (f64, f64),
+    zone_names: &[&str],
+    lines: &[Series],
+) -> Result<String> {
+    let (x0, x1) = cells
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), c| {
+            (a.min(c.0), b.max(c.0))
+        });
+    let (y0, y1) = cells
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), c| {
+            (a.min(c.1), b.max(c.1))
+        });
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (760, 560)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let root = root.titled(title, ("sans-serif", 20)).map_err(err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .margin(14)
+            .x_label_area_size(40)
+            .y_label_area_size(64)
+            .build_cartesian_2d(x0 - dx / 2.0..x1 + dx / 2.0, y0 - dy / 2.0..y1 + dy / 2.0)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc(labels.0)
+            .y_desc(labels.1)
+            .y_label_formatter(&|v| crate::output::format_num(*v))
+            .disable_mesh()
+            .draw()
+            .map_err(err)?;
+        chart
+            .draw_series(cells.iter().map(|&(x, y, z)| {
+                Rectangle::new(
+                    [(x - dx / 2.0, y - dy / 2.0), (x + dx / 2.0, y + dy / 2.0)],
+                    ZONE_COLOURS[z.min(3)].filled(),
+                )
+            }))
+            .map_err(err)?;
+        for (i, name) in zone_names.iter().enumerate() {
+            let c = ZONE_COLOURS[i.min(3)];
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(x0, y0), (x0, y0)],
+                    c.filled(),
+                )))
+                .map_err(err)?
+                .label(*name)
+                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], c.filled()));
+        }
+        for (i, s) in lines.iter().enumerate() {
+            labelled_line(&mut chart, i + 3, &s.label, s.points.iter().copied())?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

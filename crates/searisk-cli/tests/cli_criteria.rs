@@ -406,3 +406,53 @@ fn sgisc_surf_riding_gives_both_levels() {
         j["level2"]["c"].is_null() && j["level2"]["note"].as_str().unwrap().contains("scatter")
     );
 }
+
+#[test]
+fn surf_riding_map_writes_zones_with_the_broach_map_columns() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = searisk(&[
+        "surf-riding-map",
+        "--ship",
+        &ssc3(),
+        "--steepness",
+        "0.02:0.12:6",
+        "--fn-range",
+        "0.2:0.5:7",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    let (s, e) = out(&o);
+    assert!(o.status.success(), "{e}");
+    assert!(s.contains("surf-ride"), "{s}");
+    let rows = csv_rows(&std::fs::read_to_string(dir.path().join("zones.csv")).unwrap());
+    assert_eq!(
+        rows[0].join(","),
+        "hs_over_lambda,lambda_over_l,fn,heading_deg,zone"
+    );
+    assert_eq!(rows.len(), 1 + 6 * 7);
+    // Steeper waves and higher speeds surf-ride; the slowest, gentlest case does not.
+    let zone = |s: f64, f: f64| {
+        rows[1..]
+            .iter()
+            .find(|r| {
+                (r[0].parse::<f64>().unwrap() - s).abs() < 1e-9
+                    && (r[2].parse::<f64>().unwrap() - f).abs() < 1e-9
+            })
+            .unwrap()[4]
+            .clone()
+    };
+    assert_eq!(zone(0.02, 0.2), "none");
+    assert_eq!(zone(0.12, 0.45), "surf-riding");
+    assert!(std::fs::read_to_string(dir.path().join("zones.svg"))
+        .unwrap()
+        .starts_with("<svg"));
+    let e = out(&searisk(&[
+        "surf-riding-map",
+        "--ship",
+        &ssc3(),
+        "--steepness",
+        "0.1:0.05:3",
+    ]))
+    .1;
+    assert!(e.contains("A < B"), "{e}");
+}

@@ -1,0 +1,186 @@
+//! `searisk surf-riding-map`: where a ship surf-rides in following seas (χ = 0), by
+//! simulation of the ramped surge equation over H/λ × Fn at one λ/L, with the Melnikov
+//! threshold overlaid. The columns are those `broach-map` will use.
+
+use std::path::PathBuf;
+use std::str::FromStr;
+
+use anyhow::{bail, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use searisk::broaching::surf_riding::{melnikov_threshold, surge_force_amplitude};
+use searisk::broaching::surge_map::{surf_riding_map, MapCase, RunTiming, Zone};
+
+use crate::output::{header, write_files, Format, Table};
+use crate::plot::{self, Series};
+
+/// `A:B:N`: N values from A to B inclusive.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Linspace {
+    /// First value.
+    pub lo: f64,
+    /// Last value.
+    pub hi: f64,
+    /// Number of values (≥ 2).
+    pub n: usize,
+}
+
+impl FromStr for Linspace {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        let p: Vec<&str> = s.split(':').collect();
+        let [a, b, n] = p[..] else {
+            return Err(format!("`{s}`: expected A:B:N"));
+        };
+        let (lo, hi): (f64, f64) = (
+            a.trim().parse().map_err(|e| format!("`{s}`: {e}"))?,
+            b.trim().parse().map_err(|e| format!("`{s}`: {e}"))?,
+        );
+        let n: usize = n.trim().parse().map_err(|e| format!("`{s}`: {e}"))?;
+        if !(lo.is_finite() && hi.is_finite()) || hi <= lo || !(2..=400).contains(&n) {
+            return Err(format!("`{s}`: need finite A < B and 2 ≤ N ≤ 400"));
+        }
+        Ok(Linspace { lo, hi, n })
+    }
+}
+
+impl Linspace {
+    /// The values.
+    pub fn values(&self) -> Vec<f64> {
+        (0..self.n)
+            .map(|i| self.lo + (self.hi - self.lo) * i as f64 / (self.n - 1) as f64)
+            .collect()
+    }
+
+    fn step(&self) -> f64 {
+        (self.hi - self.lo) / (self.n - 1) as f64
+    }
+}
+
+/// Arguments of `searisk surf-riding-map`.
+#[derive(Args, Debug)]
+pub struct SurfMapArgs {
+    /// Ship file with [hull] and [propulsion].
+    #[arg(long, value_name = "FILE")]
+    pub ship: PathBuf,
+    /// Wave length over ship length λ/L.
+    #[arg(long, value_name = "R", default_value_t = 1.5)]
+    pub lambda_over_l: f64,
+    /// Wave steepness grid H/λ, A:B:N.
+    #[arg(long, value_name = "A:B:N", default_value = "0.01:0.15:15")]
+    pub steepness: Linspace,
+    /// Nominal Froude number grid, A:B:N.
+    #[arg(long, value_name = "A:B:N", default_value = "0.15:0.6:19")]
+    pub fn_range: Linspace,
+    /// Output folder for zones.csv and zones.svg.
+    #[arg(long, value_name = "DIR", default_value = "searisk-out")]
+    pub out: PathBuf,
+}
+
+/// `searisk surf-riding-map`.
+pub fn run(a: &SurfMapArgs) -> Result<String> {
+    let ship = crate::inputs::load_ship(&a.ship)?;
+    let Some(model) = ship.propulsion else {
+        bail!(
+            "{}: the map needs a [propulsion] table (docs/ship-file.md)",
+            a.ship.display()
+        );
+    };
+    let r = searisk::error::require_in("--lambda-over-l", a.lambda_over_l, 0.2, 10.0, false, "")?;
+    let hull = crate::hull::load_hull(&ship, &a.ship)?;
+    let l = ship.lpp;
+    let force = |lam: f64, h: f64| surge_force_amplitude(&hull, ship.rho, ship.g, lam, h);
+    let (ss, fs) = (a.steepness.values(), a.fn_range.values());
+    if ss.iter().any(|s| *s <= 0.0 || *s > 0.2) || fs.iter().any(|f| *f <= 0.0 || *f > 1.0) {
+        bail!("--steepness must lie in (0, 0.2] and --fn-range in (0, 1]");
+    }
+    let cases: Vec<MapCase> = ss
+        .iter()
+        .flat_map(|&s| {
+            fs.iter().map(move |&f| MapCase {
+                steepness: s,
+                lambda_over_l: r,
+                froude: f,
+            })
+        })
+        .collect();
+    let bar = ProgressBar::new(cases.len() as u64);
+    bar.set_style(
+        ProgressStyle::with_template("surf-riding map [{bar:40}] {pos}/{len} runs")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let zones = surf_riding_map(
+        &model,
+        l,
+        ship.g,
+        &cases,
+        &RunTiming::default(),
+        &force,
+        &|d, _| bar.set_position(d as u64),
+    )?;
+    bar.finish_and_clear();
+    let extra = [
+        format!("ship: {}; surf-riding by simulation of the ramped surge equation, heading 0 (waves from dead astern)", ship.name),
+        "zone: none or surf-riding (broaching and capsize need the 4-DOF model, not yet in searisk)".into(),
+        "columns as broach-map: hs_over_lambda = H/lambda, fn = nominal calm-water Froude number".into(),
+    ];
+    let mut t = Table::new(
+        header(&extra),
+        &[
+            "hs_over_lambda",
+            "lambda_over_l",
+            "fn",
+            "heading_deg",
+            "zone",
+        ],
+    );
+    for (c, z) in cases.iter().zip(&zones) {
+        t.rows.push(vec![
+            c.steepness.into(),
+            r.into(),
+            c.froude.into(),
+            0.0.into(),
+            z.name().into(),
+        ]);
+    }
+    let cells: Vec<(f64, f64, usize)> = cases
+        .iter()
+        .zip(&zones)
+        .map(|(c, z)| {
+            (
+                c.froude,
+                c.steepness,
+                if *z == Zone::SurfRiding { 1 } else { 0 },
+            )
+        })
+        .collect();
+    let melnikov: Vec<(f64, f64)> = ss
+        .iter()
+        .map(|&s| {
+            let lam = r * l;
+            Ok((
+                melnikov_threshold(&model, force(lam, s * lam)?, lam, l, ship.g)?.froude,
+                s,
+            ))
+        })
+        .collect::<Result<_>>()?;
+    let svg = plot::zone_map(
+        &format!("{}: surf-riding in following seas, λ/L = {r}", ship.name),
+        ("nominal Froude number", "wave steepness H/λ"),
+        &cells,
+        (a.fn_range.step(), a.steepness.step()),
+        &["none", "surf-riding"],
+        &[Series {
+            label: "Melnikov Fn_cr".into(),
+            points: melnikov,
+        }],
+    )?;
+    let surf = zones.iter().filter(|z| **z == Zone::SurfRiding).count();
+    let out = format!("{surf} of {} runs surf-ride (λ/L = {r})\n", zones.len());
+    write_files(
+        &a.out,
+        &[("zones.csv", t.csv()?), ("zones.svg", svg)],
+        out,
+        Format::Table,
+    )
+}
