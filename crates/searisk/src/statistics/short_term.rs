@@ -100,7 +100,8 @@ impl SeaState {
 /// Moments of a set of responses of one ship in one sea state, computed on one frequency grid.
 ///
 /// The spectrum is evaluated once on the grid; each (speed, direction) pass evaluates the
-/// transfer functions once per frequency and accumulates every response without allocating.
+/// transfer functions once per frequency and accumulates every response; nothing is allocated
+/// per frequency.
 #[derive(Debug, Clone)]
 pub struct ShortTerm {
     model: ResponseModel,
@@ -109,9 +110,11 @@ pub struct ShortTerm {
     spectral_weight: Vec<f64>,
     responses: Vec<ResponseId>,
     positions: Vec<Position>,
-    /// Distinct positions, and for each response the index of its position there.
+    /// Distinct positions (each response's and its mirror y → −y), and for each response the
+    /// index of its position and of its mirrored position there.
     distinct: Vec<Position>,
     slot: Vec<usize>,
+    mirror_slot: Vec<usize>,
     directions: Vec<(f64, f64)>,
 }
 
@@ -142,7 +145,6 @@ impl ShortTerm {
             .collect();
         let positions: Vec<Position> = responses.iter().map(|r| r.position(ship)).collect();
         let mut distinct: Vec<Position> = Vec::new();
-        let mut slot = Vec::with_capacity(positions.len());
         // Each position and its mirror (y → −y), for the folded heading grid.
         for p in &positions {
             for q in [*p, Position { y: -p.y, ..*p }] {
@@ -150,11 +152,17 @@ impl ShortTerm {
                     distinct.push(q);
                 }
             }
-            slot.push(distinct.iter().position(|q| q == p).unwrap_or(0));
         }
+        let index_of = |q: Position| distinct.iter().position(|d| *d == q).unwrap_or(0);
+        let slot = positions.iter().map(|p| index_of(*p)).collect();
+        let mirror_slot = positions
+            .iter()
+            .map(|p| index_of(Position { y: -p.y, ..*p }))
+            .collect();
         Ok(ShortTerm {
             distinct,
             slot,
+            mirror_slot,
             model: ResponseModel::new(ship),
             grid,
             spectral_weight,
@@ -176,7 +184,7 @@ impl ShortTerm {
 
     /// Long-crested moments at speed V [m/s] and relative heading β [rad], written to `out`
     /// (one per response; `out` is zeroed first), with `extra_roll_damping` [N·m·s/rad] added
-    /// to the roll damping. Allocation-free.
+    /// to the roll damping. Nothing is allocated per frequency.
     pub fn long_crested_into(
         &self,
         speed: f64,
@@ -202,14 +210,6 @@ impl ShortTerm {
     ) {
         out.iter_mut().for_each(|m| *m = Moments::default());
         out_mirror.iter_mut().for_each(|m| *m = Moments::default());
-        let mirror_slot: Vec<usize> = mirror
-            .iter()
-            .map(|&k| {
-                let p = self.positions[k];
-                let m = Position { y: -p.y, ..p };
-                self.distinct.iter().position(|q| *q == m).unwrap_or(0)
-            })
-            .collect();
         let mut pts = Vec::with_capacity(self.distinct.len());
         for (&omega, &sw) in self.grid.omega().iter().zip(&self.spectral_weight) {
             if sw == 0.0 {
@@ -230,7 +230,8 @@ impl ShortTerm {
                 let z = fr.value_with(r.quantity, &self.positions[k], &pts[self.slot[k]]);
                 add(m, z.norm_sqr() * sw);
             }
-            for ((&k, &j), m) in mirror.iter().zip(&mirror_slot).zip(out_mirror.iter_mut()) {
+            for (&k, m) in mirror.iter().zip(out_mirror.iter_mut()) {
+                let j = self.mirror_slot[k];
                 let p = &self.distinct[j];
                 add(
                     m,
