@@ -33,6 +33,49 @@ pub fn bending_shape(u: f64) -> f64 {
     }
 }
 
+/// Root of an increasing f on a bracket, f(lo) ≤ 0 ≤ f(hi), by regula falsi with the Illinois
+/// modification (the retained end's value is halved when the same side is kept twice), which
+/// keeps the superlinear convergence of the secant and the safety of the bracket. Stops when
+/// `done(x, f(x), lo, hi)` (with the bracket before it is updated) or after `max_iter`
+/// evaluations, returning the last estimate.
+pub(crate) fn illinois(
+    f: impl Fn(f64) -> f64,
+    (mut lo, mut flo): (f64, f64),
+    (mut hi, mut fhi): (f64, f64),
+    max_iter: usize,
+    done: impl Fn(f64, f64, f64, f64) -> bool,
+) -> f64 {
+    let mut side = 0;
+    let mut x = 0.5 * (lo + hi);
+    for _ in 0..max_iter {
+        x = if fhi != flo {
+            (lo * fhi - hi * flo) / (fhi - flo)
+        } else {
+            0.5 * (lo + hi)
+        };
+        let fx = f(x);
+        if done(x, fx, lo, hi) {
+            break;
+        }
+        if fx < 0.0 {
+            lo = x;
+            flo = fx;
+            if side == -1 {
+                fhi *= 0.5;
+            }
+            side = -1;
+        } else {
+            hi = x;
+            fhi = fx;
+            if side == 1 {
+                flo *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    x
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -75,5 +118,23 @@ mod tests {
         let lambda_over_l = std::f64::consts::PI / at; // u = kL/2 = πL/λ
         assert!((best - 0.0520479).abs() < 1e-7, "{best}");
         assert!((lambda_over_l - 0.8961).abs() < 1e-4, "{lambda_over_l}");
+    }
+
+    #[test]
+    fn illinois_finds_roots_of_increasing_functions() {
+        let r = illinois(
+            |x| x * x * x - 2.0,
+            (0.0, -2.0),
+            (2.0, 6.0),
+            100,
+            |_, fx, _, _| fx.abs() < 1e-14,
+        );
+        assert!((r - 2f64.cbrt()).abs() < 1e-12);
+        // A flat-then-steep function, where plain regula falsi stalls.
+        let f = |x: f64| (10.0 * (x - 0.9)).exp() - 1.0;
+        let r = illinois(f, (0.0, f(0.0)), (1.0, f(1.0)), 100, |_, fx, _, _| {
+            fx.abs() < 1e-13
+        });
+        assert!((r - 0.9).abs() < 1e-12);
     }
 }

@@ -12,6 +12,7 @@
 
 use super::Hull;
 use crate::error::{require_in, require_positive, Error, Result};
+use crate::numerics::illinois;
 
 /// A regular wave along the ship for GZ in waves.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -83,7 +84,7 @@ impl Hull {
             },
         );
         let amp = wave.map_or(0.0, |w| w.height);
-        let (mut lo, mut hi) = (lo0 - amp, hi0 + amp);
+        let (lo, hi) = (lo0 - amp, hi0 + amp);
         if immersed(self, phi, hi, wave).0 < volume {
             return Err(Error::Inconsistent(format!(
                 "the hull cannot float {volume:.1} m³ at heel {:.1}°: it is submerged",
@@ -93,35 +94,9 @@ impl Hull {
         // V(h) − ∇ increases with h: Illinois regula falsi on the bracket (a few iterations
         // instead of bisection's forty), to 1e-10 relative in volume.
         let f = |h: f64| immersed(self, phi, h, wave).0 - volume;
-        let (mut flo, mut fhi) = (f(lo), f(hi));
-        let mut side = 0;
-        let mut h = 0.5 * (lo + hi);
-        for _ in 0..200 {
-            h = if fhi != flo {
-                (lo * fhi - hi * flo) / (fhi - flo)
-            } else {
-                0.5 * (lo + hi)
-            };
-            let fh = f(h);
-            if fh.abs() <= 1e-10 * volume || hi - lo < 1e-12 {
-                break;
-            }
-            if fh < 0.0 {
-                lo = h;
-                flo = fh;
-                if side == -1 {
-                    fhi *= 0.5;
-                }
-                side = -1;
-            } else {
-                hi = h;
-                fhi = fh;
-                if side == 1 {
-                    flo *= 0.5;
-                }
-                side = 1;
-            }
-        }
+        let h = illinois(f, (lo, f(lo)), (hi, f(hi)), 200, |_, fh, lo, hi| {
+            fh.abs() <= 1e-10 * volume || hi - lo < 1e-12
+        });
         let (v, sy, sz) = immersed(self, phi, h, wave);
         let (s, c) = phi.sin_cos();
         let eta_b = (sy * c - sz * s) / v;

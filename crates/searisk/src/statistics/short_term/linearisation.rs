@@ -6,6 +6,7 @@
 //! heading and sea state.
 
 use super::ShortTerm;
+use crate::numerics::illinois;
 
 /// Relative tolerance on the equivalent roll damping of the stochastic linearisation.
 const LINEARISATION_TOLERANCE: f64 = 1e-6;
@@ -43,37 +44,14 @@ impl ShortTerm {
         }
         let c = (8.0 / std::f64::consts::PI).sqrt() * b2;
         let g = |x: f64| x - c * self.roll_rate_variance(speed, nu, x).sqrt();
-        let (mut lo, mut hi) = (0.0, c * self.roll_rate_variance(speed, nu, 0.0).sqrt());
+        let hi = c * self.roll_rate_variance(speed, nu, 0.0).sqrt();
         if hi == 0.0 {
             return 0.0;
         }
-        let (mut glo, mut ghi) = (g(lo), g(hi));
-        let mut side = 0;
-        for _ in 0..100 {
-            let x = (lo * ghi - hi * glo) / (ghi - glo);
-            let gx = g(x);
-            if gx.abs() <= LINEARISATION_TOLERANCE * x.max(f64::MIN_POSITIVE) || gx == 0.0 {
-                return x;
-            }
-            if gx < 0.0 {
-                lo = x;
-                glo = gx;
-                if side == -1 {
-                    ghi *= 0.5;
-                }
-                side = -1;
-            } else {
-                hi = x;
-                ghi = gx;
-                if side == 1 {
-                    glo *= 0.5;
-                }
-                side = 1;
-            }
-            if (hi - lo) <= LINEARISATION_TOLERANCE * hi {
-                break;
-            }
-        }
-        0.5 * (lo + hi)
+        illinois(g, (0.0, g(0.0)), (hi, g(hi)), 100, |x, gx, lo, hi| {
+            gx == 0.0
+                || gx.abs() <= LINEARISATION_TOLERANCE * x.max(f64::MIN_POSITIVE)
+                || hi - lo <= LINEARISATION_TOLERANCE * hi
+        })
     }
 }
