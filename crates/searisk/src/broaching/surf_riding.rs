@@ -37,15 +37,11 @@ pub fn surge_force_amplitude(
         "m (0 to 0.2 λ)",
     )?;
     let k = 2.0 * std::f64::consts::PI / lambda;
-    let w = hull.station_weights();
     let (mut fc, mut fs) = (0.0, 0.0);
-    for (s, &wi) in hull.sections.iter().zip(&w) {
-        let area = s.submerged(0.0, hull.draught).area;
-        let zmin = s.points.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
-        let d = (hull.draught - zmin).max(0.0);
-        let a = area * (-0.5 * k * d).exp() * wi;
-        fc += a * (k * s.x).sin();
-        fs += a * (k * s.x).cos();
+    for st in hull.station_data() {
+        let a = st.area * (-0.5 * k * st.draught).exp() * st.weight;
+        fc += a * (k * st.x).sin();
+        fs += a * (k * st.x).cos();
     }
     Ok(rho * g * k * 0.5 * h * (fc * fc + fs * fs).sqrt())
 }

@@ -41,17 +41,10 @@ impl WaveForceModel {
     /// From a hull in water of density ρ with gravity g and a centre of gravity KG [m] above
     /// the baseline.
     pub fn new(hull: &Hull, rho: f64, g: f64, kg: f64) -> Self {
-        let w = hull.station_weights();
         let stations = hull
-            .sections
+            .station_data()
             .iter()
-            .zip(&w)
-            .map(|(s, &wi)| {
-                let a = s.submerged(0.0, hull.draught);
-                let zmin = s.points.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
-                let zc = a.centroid().map_or(hull.draught, |c| c.1);
-                (s.x, a.area * wi, (hull.draught - zmin).max(0.0), zc - kg)
-            })
+            .map(|st| (st.x, st.area * st.weight, st.draught, st.centroid_z - kg))
             .collect();
         WaveForceModel {
             stations,

@@ -31,7 +31,42 @@ pub struct Hydrostatics {
     pub sectional_areas: Vec<(f64, f64)>,
 }
 
+/// One station's upright underwater data, for the wave-force integrals.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StationData {
+    /// x from amidships [m].
+    pub x: f64,
+    /// Trapezoid weight of the station for ∫ dx [m].
+    pub weight: f64,
+    /// Submerged sectional area S [m²].
+    pub area: f64,
+    /// Sectional draught d (design water line to the section's lowest point) [m].
+    pub draught: f64,
+    /// Height of the submerged area's centroid above the baseline [m] (the design draught
+    /// for an empty section).
+    pub centroid_z: f64,
+}
+
 impl Hull {
+    /// Upright underwater data of every station at the design draught.
+    pub fn station_data(&self) -> Vec<StationData> {
+        self.sections
+            .iter()
+            .zip(self.station_weights())
+            .map(|(s, weight)| {
+                let a = s.submerged(0.0, self.draught);
+                let zmin = s.points.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+                StationData {
+                    x: s.x,
+                    weight,
+                    area: a.area,
+                    draught: (self.draught - zmin).max(0.0),
+                    centroid_z: a.centroid().map_or(self.draught, |c| c.1),
+                }
+            })
+            .collect()
+    }
+
     /// Upright hydrostatics at the design draught in water of density ρ [kg/m³].
     pub fn hydrostatics(&self, rho: f64) -> Hydrostatics {
         let t = self.draught;
