@@ -73,20 +73,16 @@ impl GzTable {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::hull::generator::{generate, Particulars, SectionFamily};
+    use crate::ship::{Ship, SSC3_TOML};
 
     #[test]
     fn table_reproduces_direct_gz_at_nodes_and_between_them() {
-        let p = Particulars {
-            length: 88.0,
-            breadth: 14.2,
-            draught: 2.6,
-            depth: 10.7,
-            deck_breadth: 17.1,
-            block_coefficient: 0.372,
-            waterplane_coefficient: 0.75,
-        };
-        let h = generate(&p, SectionFamily::V).unwrap();
+        // The built-in SuperSeaCat 3 with its generated V hull.
+        let h = Ship::from_toml(SSC3_TOML)
+            .unwrap()
+            .generated_hull()
+            .unwrap()
+            .unwrap();
         let (lam, hh, kg) = (88.0, 4.4, 6.5);
         let t = GzTable::new(&h, kg, lam, hh, 60f64.to_radians(), 30, 24).unwrap();
         let vol = h.hydrostatics(1.0).volume;

@@ -79,8 +79,8 @@ impl WaveForceModel {
 mod tests {
     use super::*;
     use crate::broaching::surf_riding::surge_force_amplitude;
-    use crate::hull::generator::{generate, Particulars, SectionFamily};
     use crate::hull::Section;
+    use crate::ship::{Ship, SSC3_TOML};
     use std::f64::consts::PI;
 
     fn boxhull(l: f64, b: f64, d: f64) -> Hull {
@@ -97,16 +97,12 @@ mod tests {
 
     #[test]
     fn following_seas_give_the_surge_force_alone() {
-        let p = Particulars {
-            length: 88.0,
-            breadth: 14.2,
-            draught: 2.6,
-            depth: 10.7,
-            deck_breadth: 17.1,
-            block_coefficient: 0.372,
-            waterplane_coefficient: 0.75,
-        };
-        let h = generate(&p, SectionFamily::V).unwrap();
+        // The built-in SuperSeaCat 3 with its generated V hull.
+        let h = Ship::from_toml(SSC3_TOML)
+            .unwrap()
+            .generated_hull()
+            .unwrap()
+            .unwrap();
         let m = WaveForceModel::new(&h, 1025.0, 9.81, 6.5);
         let (lam, hh) = (1.5 * 88.0, 1.5 * 88.0 / 20.0);
         let f = surge_force_amplitude(&h, 1025.0, 9.81, lam, hh).unwrap();
