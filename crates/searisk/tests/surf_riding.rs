@@ -1,58 +1,14 @@
 //! The Melnikov surf-riding threshold against a numerical threshold from the 1-DOF surge
 //! equation (broaching.md §1.4 item 6): start overtaken (surging), ramp the wave slowly, and
-//! bisect on the propeller rate for capture.
+//! bisect on the propeller rate for capture (`surge_map::classify`).
 
-use searisk::broaching::integrate::{integrate, Dynamics, Settings};
 use searisk::broaching::surf_riding::{melnikov_threshold, SurgeModel, Thrust};
+use searisk::broaching::surge_map::{classify, RunTiming, Zone};
 
-struct Surge {
-    m: SurgeModel,
-    f: f64,
-    k: f64,
-    c: f64,
-    n: f64,
-    ramp: f64,
-}
-
-impl Dynamics<2> for Surge {
-    fn rhs(&self, t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
-        let u = self.c + y[1];
-        let f = self.f * (t / self.ramp).min(1.0);
-        dy[0] = y[1];
-        dy[1] = (self.m.thrust.at(u, self.n) - self.m.resistance(u) - f * (self.k * y[0]).sin())
-            / self.m.mass;
-    }
-}
-
-/// Whether the ship is captured (surf-riding) at rate n.
+/// Whether the ship is captured (surf-riding) at rate n: the library's ramped-run classifier
+/// (1500 s ramp, 2500 s run, 500 s window).
 fn captured(m: &SurgeModel, f: f64, lambda: f64, n: f64) -> bool {
-    let k = 2.0 * std::f64::consts::PI / lambda;
-    let c = (9.81 / k).sqrt();
-    let u0 = m.speed_for_rate(n).unwrap();
-    let s = Surge {
-        m: *m,
-        f,
-        k,
-        c,
-        n,
-        ramp: 1500.0,
-    };
-    let settings = Settings {
-        rtol: 1e-9,
-        atol: 1e-9,
-        output_step: 1.0,
-        ..Settings::default()
-    };
-    let r = integrate(&s, 0.0, 2500.0, [0.0, u0 - c], &settings, None).unwrap();
-    // Over the last 500 s: captured if never overtaken by a wave (ξ spans less than λ/2) and
-    // the relative speed has settled near zero.
-    let tail: Vec<&[f64; 2]> = r.y.iter().rev().take(500).collect();
-    let (lo, hi) = tail
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
-            (a.min(y[0]), b.max(y[0]))
-        });
-    hi - lo < lambda / 2.0 && tail[0][1].abs() < 0.02 * c
+    classify(m, f, lambda, n, 9.81, &RunTiming::default()).unwrap() == Zone::SurfRiding
 }
 
 #[test]
@@ -95,7 +51,7 @@ fn melnikov_threshold_agrees_with_a_ramped_numerical_threshold() {
         let gap = (mel.speed / u_num - 1.0).abs();
         gaps.push(gap);
     }
-    // Measured: 1.13 % at f = 0.3 R(c), 0.77 % at 0.6 R(c).
+    // Measured: 1.12 % at f = 0.3 R(c), 0.77 % at 0.6 R(c).
     assert!(gaps[0] < 0.015, "speed gap {}", gaps[0]);
     assert!(gaps[1] < gaps[0], "gaps {gaps:?}");
 }
