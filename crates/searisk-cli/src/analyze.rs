@@ -329,10 +329,7 @@ fn regular_fit(
         Some(f) => f,
         None => {
             let p = searisk::signal::periodogram(x, fs, Window::Hann)?;
-            let psd = p.real();
-            let k = (1..psd.len())
-                .max_by(|&a, &b| psd[a].total_cmp(&psd[b]))
-                .unwrap_or(1);
+            let k = p.peak_index();
             // Refine within ±1 bin by maximising the fitted wave amplitude.
             let (mut lo, mut hi) = (
                 (k as f64 - 1.0).max(0.5) * p.resolution(),
@@ -367,11 +364,7 @@ fn regular_fit(
 pub fn rao_from_records(a: &RaoFromRecordsArgs) -> Result<String> {
     let r = a.prep.load(&a.record)?;
     let (x, y) = (r.channel(&a.wave)?, r.channel(&a.response)?);
-    let opt = WelchOptions {
-        window: Window::from_name(&a.window).context("--window")?,
-        nperseg: a.nperseg,
-        noverlap: None,
-    };
+    let opt = WelchOptions::new(Window::from_name(&a.window).context("--window")?, a.nperseg);
     let mut t = if a.regular {
         let (f, h, explained) = regular_fit(&x.values, &y.values, r.fs, a.frequency_hz)?;
         vec![searisk::signal::transfer::TransferPoint {

@@ -16,8 +16,7 @@ use searisk::waves::{Spectrum, Spreading};
 use searisk::Ship;
 
 use crate::commands::{
-    is, push_stat_rows, rao_cells, response_position, roll_header, sea_header, RAO_COLUMNS,
-    STATS_COLUMNS,
+    is, push_stat_rows, rao_cells, roll_header, sea_header, RAO_COLUMNS, STATS_COLUMNS,
 };
 use crate::inputs::{self, OmegaRange};
 use crate::operability::Study;
@@ -86,12 +85,7 @@ pub struct Assessment {
 impl Assessment {
     /// Resolves arguments once into a configuration the rest trusts.
     pub fn from_args(a: &AssessArgs) -> Result<Self> {
-        let ship = match &a.ship {
-            Some(p) => inputs::load_ship(p)?,
-            None => Ship::from_toml(searisk::ship::SSC3_TOML).expect("built-in ship is valid"), // invariant: tested in ship::tests
-        };
-        let mut ship = ship;
-        inputs::apply_roll_damping(&mut ship, a.roll.roll_damping_fraction)?;
+        let ship = inputs::load_ship_or_builtin(a.ship.as_deref(), a.roll.roll_damping_fraction)?;
         let speeds = inputs::speeds(&ship, &a.speeds_kn)?;
         let headings_deg = inputs::heading_grid(a.heading_step_deg)?;
         let spectrum = Spectrum::jonswap(a.hs, Period::Peak(a.tp), a.gamma)?;
@@ -283,7 +277,7 @@ pub fn run(a: &AssessArgs) -> Result<String> {
             .map(|&w| model.evaluate(w, v, std::f64::consts::PI))
             .collect();
         for r in &responses {
-            let pos = response_position(ship, r);
+            let pos = r.position(ship);
             for fr in &frs {
                 let mut cells = vec![cfg.speeds_kn[i].into()];
                 cells.extend(rao_cells(ship, r, &pos, fr)?);

@@ -136,15 +136,7 @@ pub fn run(a: &ComfortArgs) -> Result<String> {
         ]);
         if let (Some(b), Some(bt)) = (bands, band_table.as_mut()) {
             let n = c.values.len().min(((r.fs * 100.0) as usize).max(64));
-            let p = welch(
-                &c.values,
-                r.fs,
-                &WelchOptions {
-                    window: Window::Hann,
-                    nperseg: n,
-                    noverlap: None,
-                },
-            )?;
+            let p = welch(&c.values, r.fs, &WelchOptions::new(Window::Hann, n))?;
             for (fc, lo, hi, rms) in
                 band_levels(&p.frequency, &p.real(), b, p.resolution() * 4.0, r.fs / 2.0)
             {

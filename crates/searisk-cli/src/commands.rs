@@ -198,7 +198,7 @@ pub fn rao(a: &RaoArgs) -> Result<String> {
     let mut t = Table::new(header(&extra), &RAO_COLUMNS);
     let table: Vec<_> = omegas.iter().map(|&w| model.evaluate(w, v, beta)).collect();
     for r in &responses {
-        let pos = response_position(&ship, r);
+        let pos = r.position(&ship);
         for fr in &table {
             t.rows.push(rao_cells(&ship, r, &pos, fr)?);
         }
@@ -216,11 +216,6 @@ pub const RAO_COLUMNS: [&str; 7] = [
     "phase_deg",
     "unit",
 ];
-
-/// Where a response is evaluated: its point, or amidships for heave, pitch, roll and VBM.
-pub fn response_position(ship: &Ship, r: &ResponseId) -> Position {
-    r.position(ship)
-}
 
 /// The `rao` columns from `omega_rad_s` on for one response at one frequency at the
 /// response's position. Fails on a non-finite value rather than printing NaN.

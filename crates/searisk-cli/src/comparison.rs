@@ -30,11 +30,7 @@ pub fn rao_comparison(
 ) -> Result<(Table, Vec<Panel>)> {
     let x = &record.channel(wave)?.values;
     let model = ResponseModel::new(ship);
-    let opt = WelchOptions {
-        window: Window::Hann,
-        nperseg,
-        noverlap: None,
-    };
+    let opt = WelchOptions::new(Window::Hann, nperseg);
     let mut lines = extra.to_vec();
     lines.push(format!(
         "measured: H1 against `{wave}` with coherence; predicted: closed-form |RAO| at the wave frequency of each \

@@ -26,6 +26,20 @@ pub fn load_ship_with_roll(path: &Path, roll_damping_fraction: Option<f64>) -> R
     Ok(ship)
 }
 
+/// The ship file at `path`, or the built-in SuperSeaCat 3 when none is given, with
+/// `--roll-damping-fraction` applied.
+pub fn load_ship_or_builtin(
+    path: Option<&Path>,
+    roll_damping_fraction: Option<f64>,
+) -> Result<Ship> {
+    let mut ship = match path {
+        Some(p) => load_ship(p)?,
+        None => Ship::from_toml(searisk::ship::SSC3_TOML).expect("built-in ship is valid"), // invariant: tested in ship::tests
+    };
+    apply_roll_damping(&mut ship, roll_damping_fraction)?;
+    Ok(ship)
+}
+
 /// Sets the viscous roll damping fraction μ from `--roll-damping-fraction` (0 to 1).
 pub fn apply_roll_damping(ship: &mut Ship, mu: Option<f64>) -> Result<()> {
     if let Some(mu) = mu {

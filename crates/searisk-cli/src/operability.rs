@@ -297,11 +297,7 @@ pub fn read_scatter(path: &Path) -> Result<Vec<ScatterCell>> {
 
 /// `searisk operability`.
 pub fn run(a: &OperabilityArgs) -> Result<String> {
-    let mut ship = match &a.ship {
-        Some(p) => inputs::load_ship(p)?,
-        None => Ship::from_toml(searisk::ship::SSC3_TOML).expect("built-in ship is valid"), // invariant: tested in ship::tests
-    };
-    inputs::apply_roll_damping(&mut ship, a.roll.roll_damping_fraction)?;
+    let ship = inputs::load_ship_or_builtin(a.ship.as_deref(), a.roll.roll_damping_fraction)?;
     let set = inputs::criteria_set(&a.set, ship.lpp)?;
     let rule = match (a.tp, a.steepness) {
         (_, Some(s)) => PeriodRule::Steepness(require_in(

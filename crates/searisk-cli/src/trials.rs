@@ -55,15 +55,6 @@ pub fn channel_name(ship: &Ship, r: &ResponseId) -> String {
     }
 }
 
-fn load_ship(path: &Option<PathBuf>, roll: &RollArgs) -> Result<Ship> {
-    let mut ship = match path {
-        Some(p) => inputs::load_ship(p)?,
-        None => Ship::from_toml(searisk::ship::SSC3_TOML).expect("built-in ship is valid"), // invariant: tested in ship::tests
-    };
-    inputs::apply_roll_damping(&mut ship, roll.roll_damping_fraction)?;
-    Ok(ship)
-}
-
 /// Arguments of `searisk simulate-record`.
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
@@ -107,7 +98,7 @@ pub struct SimulateArgs {
 /// `searisk simulate-record`: a synthetic trial record (wave at amidships, heave, pitch, roll
 /// and vertical acceleration at every point).
 pub fn simulate_record(a: &SimulateArgs) -> Result<String> {
-    let ship = load_ship(&a.ship, &a.roll)?;
+    let ship = inputs::load_ship_or_builtin(a.ship.as_deref(), a.roll.roll_damping_fraction)?;
     let v = inputs::speed(&ship, a.speed_kn)?;
     let beta = inputs::heading(a.heading_deg)?;
     let spectrum = Spectrum::jonswap(a.hs, Period::Peak(a.tp), a.gamma)?;
@@ -240,14 +231,10 @@ struct Measured {
 }
 
 fn measure(t: &TrialArgs) -> Result<Measured> {
-    let ship = load_ship(&t.ship, &t.roll)?;
+    let ship = inputs::load_ship_or_builtin(t.ship.as_deref(), t.roll.roll_damping_fraction)?;
     let speed = inputs::speed(&ship, t.speed_kn)?;
     let record = t.prep.load(&t.record)?;
-    let opt = WelchOptions {
-        window: Window::Hann,
-        nperseg: t.nperseg,
-        noverlap: None,
-    };
+    let opt = WelchOptions::new(Window::Hann, t.nperseg);
     let mut channels = Vec::new();
     let mut bins = Bins { df: 0.0, n: 0 };
     for c in &record.channels {
@@ -393,16 +380,9 @@ fn sea_from_wave(m: &Measured, name: &str, beta: f64, nperseg: usize) -> Result<
     let p = welch(
         &c.values,
         m.record.fs,
-        &WelchOptions {
-            window: Window::Hann,
-            nperseg,
-            noverlap: None,
-        },
+        &WelchOptions::new(Window::Hann, nperseg),
     )?;
-    let psd = p.real();
-    let k = (1..psd.len())
-        .max_by(|&a, &b| psd[a].total_cmp(&psd[b]))
-        .unwrap_or(1);
+    let k = p.peak_index();
     let we = 2.0 * std::f64::consts::PI * p.frequency[k];
     let roots = absolute_frequencies(we, m.speed, beta.cos(), m.ship.g);
     let [w] = roots[..] else {

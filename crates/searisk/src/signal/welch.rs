@@ -24,6 +24,17 @@ pub struct WelchOptions {
     pub noverlap: Option<usize>,
 }
 
+impl WelchOptions {
+    /// Segments of `nperseg` samples with `window` and scipy's default 50 % overlap.
+    pub fn new(window: Window, nperseg: usize) -> Self {
+        WelchOptions {
+            window,
+            nperseg,
+            noverlap: None,
+        }
+    }
+}
+
 impl Default for WelchOptions {
     fn default() -> Self {
         WelchOptions {
@@ -49,6 +60,14 @@ impl SpectralEstimate {
     /// The real part (the auto-spectral density).
     pub fn real(&self) -> Vec<f64> {
         self.density.iter().map(|z| z.re).collect()
+    }
+
+    /// Index of the largest real density above zero frequency (the spectral peak); 0 when
+    /// there is only the zero-frequency bin.
+    pub fn peak_index(&self) -> usize {
+        (1..self.density.len())
+            .max_by(|&a, &b| self.density[a].re.total_cmp(&self.density[b].re))
+            .unwrap_or(0)
     }
 
     /// Frequency resolution [Hz].
