@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
-use searisk::broaching::sgisc::{grid, level2, SeaCell, R_SR};
+use searisk::broaching::sgisc::{critical_grid, grid, level2_on_grid, SeaCell, R_SR};
 use searisk::broaching::surf_riding::{
     level1_vulnerable, melnikov_threshold, surge_force_amplitude,
 };
@@ -88,23 +88,10 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
                      built in yet"
                         .into(),
                 );
-                // The Fn_cr grid alone is still useful.
-                if let Some(dir) = &a.out {
-                    let (rs, ss, _, _) = grid();
-                    let mut t =
-                        Table::new(header(&[]), &["lambda_over_l", "h_over_lambda", "fn_cr"]);
-                    for r in &rs {
-                        for s in &ss {
-                            t.rows
-                                .push(vec![(*r).into(), (*s).into(), critical(*r, *s)?.into()]);
-                        }
-                    }
-                    std::fs::create_dir_all(dir)
-                        .with_context(|| format!("creating {}", dir.display()))?;
-                    write_atomic(&dir.join("fn_cr.csv"), t.csv()?.as_bytes())?;
-                }
-            } else {
-                let r2 = level2(froude, l, ship.g, &sea, critical)?;
+            }
+            // The Fn_cr grid, computed when it is written or C needs it.
+            if a.out.is_some() || !sea.is_empty() {
+                let fn_cr = critical_grid(critical)?;
                 if let Some(dir) = &a.out {
                     let (rs, ss, _, _) = grid();
                     let mut t =
@@ -112,14 +99,16 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
                     for (i, r) in rs.iter().enumerate() {
                         for (j, s) in ss.iter().enumerate() {
                             t.rows
-                                .push(vec![(*r).into(), (*s).into(), r2.fn_cr[i][j].into()]);
+                                .push(vec![(*r).into(), (*s).into(), fn_cr[i][j].into()]);
                         }
                     }
                     std::fs::create_dir_all(dir)
                         .with_context(|| format!("creating {}", dir.display()))?;
                     write_atomic(&dir.join("fn_cr.csv"), t.csv()?.as_bytes())?;
                 }
-                result = Some(r2);
+                if !sea.is_empty() {
+                    result = Some(level2_on_grid(froude, l, ship.g, &sea, fn_cr)?);
+                }
             }
         }
     }

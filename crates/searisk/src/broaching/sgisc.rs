@@ -66,6 +66,18 @@ pub struct Level2 {
     pub fn_cr: Vec<Vec<f64>>,
 }
 
+/// Fn_cr(r_i, s_j) on the Level 2 grid ([`grid`]): `fn_cr[i][j]`.
+pub fn critical_grid(mut critical: impl FnMut(f64, f64) -> Result<f64>) -> Result<Vec<Vec<f64>>> {
+    let (r, s, _, _) = grid();
+    r.iter()
+        .map(|&ri| {
+            s.iter()
+                .map(|&sj| critical(ri, sj))
+                .collect::<Result<Vec<_>>>()
+        })
+        .collect()
+}
+
 /// C for a ship of length L [m] at Froude number `froude`, with Fn_cr(r, s) from `critical`
 /// and the scatter table `sea` (weights normalised to sum 1).
 pub fn level2(
@@ -73,7 +85,18 @@ pub fn level2(
     length: f64,
     g: f64,
     sea: &[SeaCell],
-    mut critical: impl FnMut(f64, f64) -> Result<f64>,
+    critical: impl FnMut(f64, f64) -> Result<f64>,
+) -> Result<Level2> {
+    level2_on_grid(froude, length, g, sea, critical_grid(critical)?)
+}
+
+/// As [`level2`], with Fn_cr already on the grid ([`critical_grid`]).
+pub fn level2_on_grid(
+    froude: f64,
+    length: f64,
+    g: f64,
+    sea: &[SeaCell],
+    fn_cr: Vec<Vec<f64>>,
 ) -> Result<Level2> {
     let total: f64 = sea.iter().map(|c| c.weight).sum();
     if total.is_nan()
@@ -87,14 +110,6 @@ pub fn level2(
         ));
     }
     let (r, s, dr, ds) = grid();
-    let fn_cr = r
-        .iter()
-        .map(|&ri| {
-            s.iter()
-                .map(|&sj| critical(ri, sj))
-                .collect::<Result<Vec<_>>>()
-        })
-        .collect::<Result<Vec<_>>>()?;
     let mut c = 0.0;
     for cell in sea {
         let mut inner = 0.0;
