@@ -156,10 +156,28 @@ pub fn operability_grid(
     sea: &SeaModel,
     speeds: &[f64],
     headings: &[f64],
+    progress: impl FnMut(usize, usize),
+) -> Result<OperabilityGrid> {
+    grid_of_limits(ship, set, sea, speeds, headings, true, progress)
+}
+
+/// The grid, with the single-criterion limits only when `per_criterion_limits` (otherwise
+/// `per_criterion` is empty).
+fn grid_of_limits(
+    ship: &Ship,
+    set: &CriteriaSet,
+    sea: &SeaModel,
+    speeds: &[f64],
+    headings: &[f64],
+    per_criterion_limits: bool,
     mut progress: impl FnMut(usize, usize),
 ) -> Result<OperabilityGrid> {
     let plan = Plan::new(set, ship)?;
-    let ncrit = set.criteria.len();
+    let ncrit = if per_criterion_limits {
+        set.criteria.len()
+    } else {
+        0
+    };
     let total = speeds.len() * headings.len();
     let mut limits = vec![Vec::with_capacity(headings.len()); speeds.len()];
     let mut per_criterion = vec![vec![Vec::with_capacity(headings.len()); speeds.len()]; ncrit];
@@ -292,7 +310,8 @@ pub fn percentage_operability(
             spreading,
             grid: grid.clone(),
         };
-        let g = operability_grid(ship, set, &sea, speeds, headings, |_, _| {})?;
+        // Only the set's limits are needed here, not each criterion's.
+        let g = grid_of_limits(ship, set, &sea, speeds, headings, false, |_, _| {})?;
         for (i, r) in result.iter_mut().enumerate() {
             for (j, &w) in heading_weights.iter().enumerate() {
                 let lim = g.limits[i][j].hs;
