@@ -96,7 +96,7 @@ pub fn criteria_set(name_or_file: &str, lpp: f64) -> Result<CriteriaSet> {
 }
 
 /// The numbers of a colon-separated argument such as `0.05:4.0`.
-fn colon_numbers(s: &str) -> std::result::Result<Vec<f64>, String> {
+pub(crate) fn colon_numbers(s: &str) -> std::result::Result<Vec<f64>, String> {
     s.split(':')
         .map(|p| p.trim().parse::<f64>())
         .collect::<std::result::Result<_, _>>()

@@ -38,6 +38,22 @@ fn err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
 }
 
 /// Draws curve number `i` in its colour and gives it a legend entry.
+/// The legend box of a chart, at `position` (plotters' default place when `None`).
+fn legend<'a>(
+    chart: &mut ChartContext<'a, SVGBackend<'a>, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    position: Option<SeriesLabelPosition>,
+) -> Result<()> {
+    let mut labels = chart.configure_series_labels();
+    if let Some(p) = position {
+        labels.position(p);
+    }
+    labels
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(err)
+}
+
 fn labelled_line(
     chart: &mut ChartContext<'_, SVGBackend<'_>, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
     i: usize,
@@ -101,12 +117,7 @@ pub fn panels(title: &str, panels: &[Panel], cols: usize) -> Result<String> {
             for (i, s) in p.series.iter().enumerate() {
                 labelled_line(&mut chart, i, &s.label, s.points.iter().copied())?;
             }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .draw()
-                .map_err(err)?;
+            legend(&mut chart, None)?;
         }
         root.present().map_err(err)?;
     }
@@ -171,13 +182,7 @@ pub fn polar(title: &str, unit: &str, series: &[Series]) -> Result<String> {
             pts.extend(s.points.iter().rev().map(|&(b, v)| xy(360.0 - b, v)));
             labelled_line(&mut chart, i, &s.label, pts)?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
+        legend(&mut chart, Some(SeriesLabelPosition::UpperLeft))?;
         root.present().map_err(err)?;
     }
     Ok(svg)
@@ -269,13 +274,7 @@ pub fn zone_map(
         for (i, s) in lines.iter().enumerate() {
             labelled_line(&mut chart, i + 3, &s.label, s.points.iter().copied())?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
+        legend(&mut chart, Some(SeriesLabelPosition::UpperRight))?;
         root.present().map_err(err)?;
     }
     Ok(svg)

@@ -28,19 +28,22 @@ pub struct Linspace {
 impl FromStr for Linspace {
     type Err = String;
     fn from_str(s: &str) -> std::result::Result<Self, String> {
-        let p: Vec<&str> = s.split(':').collect();
-        let [a, b, n] = p[..] else {
+        let v = crate::inputs::colon_numbers(s)?;
+        let [lo, hi, n] = v[..] else {
             return Err(format!("`{s}`: expected A:B:N"));
         };
-        let (lo, hi): (f64, f64) = (
-            a.trim().parse().map_err(|e| format!("`{s}`: {e}"))?,
-            b.trim().parse().map_err(|e| format!("`{s}`: {e}"))?,
-        );
-        let n: usize = n.trim().parse().map_err(|e| format!("`{s}`: {e}"))?;
-        if !(lo.is_finite() && hi.is_finite()) || hi <= lo || !(2..=400).contains(&n) {
+        if !(lo.is_finite() && hi.is_finite())
+            || hi <= lo
+            || n.fract() != 0.0
+            || !(2.0..=400.0).contains(&n)
+        {
             return Err(format!("`{s}`: need finite A < B and 2 ≤ N ≤ 400"));
         }
-        Ok(Linspace { lo, hi, n })
+        Ok(Linspace {
+            lo,
+            hi,
+            n: n as usize,
+        })
     }
 }
 
