@@ -31,13 +31,14 @@ fn benches(c: &mut Criterion) {
     });
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let text = std::fs::read_to_string(root.join("profiles/irish-sea.toml")).unwrap();
-    let mut profile = searisk_cli::risk::load_profile(&text, &root.join("profiles")).unwrap();
+    let mut profile =
+        searisk_cli::commands::risk::load_profile(&text, &root.join("profiles")).unwrap();
     profile.loss_of_control = LossOfControl::SurfRiding;
     let ship = Ship::from_toml(searisk::ship::SSC3_TOML).unwrap();
     group.bench_function("risk_one_ship", |b| {
         b.iter(|| {
             black_box(
-                searisk_cli::risk::evaluate(&ship, None, &profile)
+                searisk_cli::commands::risk::evaluate(&ship, None, &profile)
                     .unwrap()
                     .2,
             )
@@ -49,16 +50,17 @@ fn benches(c: &mut Criterion) {
     .unwrap();
     let base = searisk::study::base_file(searisk::ship::SSC3_TOML).unwrap();
     let all = variants(&base, &study.grid).unwrap();
-    let weights = searisk_cli::risk::profile_weights(&profile, ship.lpp, ship.g);
+    let weights = searisk_cli::commands::risk::profile_weights(&profile, ship.lpp, ship.g);
     let risk = |s: &Ship| -> searisk::Result<(f64, f64)> {
-        let (_, r, _) = searisk_cli::risk::evaluate_with(s, None, &profile, Some(&weights))
-            .map_err(|e| searisk::Error::Inconsistent(e.to_string()))?;
+        let (_, r, _) =
+            searisk_cli::commands::risk::evaluate_with(s, None, &profile, Some(&weights))
+                .map_err(|e| searisk::Error::Inconsistent(e.to_string()))?;
         Ok((r.rows.iter().map(|x| x.risk).sum(), r.costs.total_per_year))
     };
     let evaluators: [&RiskFn<'_>; 1] = [&risk];
     let speeds = [searisk::units::knots_to_ms(38.0)];
     let headings = [0.0, std::f64::consts::FRAC_PI_2, std::f64::consts::PI];
-    let rgrid = searisk_cli::risk::risk_grid();
+    let rgrid = searisk_cli::commands::risk::risk_grid();
     group.bench_function("sweep_1000", |b| {
         b.iter(|| {
             black_box(

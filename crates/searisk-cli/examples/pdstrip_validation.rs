@@ -6,9 +6,12 @@
 use std::path::PathBuf;
 
 use anyhow::Result;
-use searisk_cli::output::write_atomic;
+use searisk_cli::io::write_atomic;
 use searisk_cli::plot::{panels, Panel, Series};
-use searisk_cli::validation::{compare, Case, QUANTITIES};
+#[path = "../tests/common/pdstrip.rs"]
+mod pdstrip;
+
+use pdstrip::{compare, Case, QUANTITIES};
 
 fn main() -> Result<()> {
     let dir = PathBuf::from(

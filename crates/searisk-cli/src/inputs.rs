@@ -9,7 +9,8 @@ use searisk::waves::spectrum::Period;
 use searisk::waves::{Spectrum, Spreading};
 use searisk::Ship;
 
-use crate::{PeriodArgs, SeaArgs, SpectrumKind};
+use crate::cli::{PeriodArgs, SeaArgs};
+use crate::commands::spectrum::SpectrumKind;
 use searisk::statistics::SeaState;
 
 /// Reads and validates a ship file; errors name the file.
@@ -244,5 +245,51 @@ mod tests {
         assert!("0:1:-1".parse::<OmegaSteps>().is_err());
         assert!("0.05:4".parse::<OmegaRange>().is_ok());
         assert!("a:4".parse::<OmegaRange>().is_err());
+    }
+}
+/// `A:B:N`: N values from A to B inclusive.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Linspace {
+    /// First value.
+    pub lo: f64,
+    /// Last value.
+    pub hi: f64,
+    /// Number of values (≥ 2).
+    pub n: usize,
+}
+
+impl FromStr for Linspace {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        let v = crate::inputs::colon_numbers(s)?;
+        let [lo, hi, n] = v[..] else {
+            return Err(format!("`{s}`: expected A:B:N"));
+        };
+        if !(lo.is_finite() && hi.is_finite())
+            || hi <= lo
+            || n.fract() != 0.0
+            || !(2.0..=400.0).contains(&n)
+        {
+            return Err(format!("`{s}`: need finite A < B and 2 ≤ N ≤ 400"));
+        }
+        Ok(Linspace {
+            lo,
+            hi,
+            n: n as usize,
+        })
+    }
+}
+
+impl Linspace {
+    /// The values.
+    pub fn values(&self) -> Vec<f64> {
+        (0..self.n)
+            .map(|i| self.lo + (self.hi - self.lo) * i as f64 / (self.n - 1) as f64)
+            .collect()
+    }
+
+    /// The grid step.
+    pub fn step(&self) -> f64 {
+        (self.hi - self.lo) / (self.n - 1) as f64
     }
 }

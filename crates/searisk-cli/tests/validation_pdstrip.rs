@@ -4,7 +4,9 @@
 //! margin, so that a change in the model that worsens it shows up. They are not targets that
 //! the formulas were tuned to.
 
-use searisk_cli::validation::{compare, Case};
+mod common;
+
+use common::pdstrip::{compare, Case};
 
 const DATA: &str = include_str!("../../../test-data/pdstrip/pdstrip_rao_subset.csv");
 

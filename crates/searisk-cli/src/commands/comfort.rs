@@ -11,8 +11,8 @@ use searisk::signal::human::{
 };
 use searisk::signal::{welch, WelchOptions, Window};
 
-use crate::analyze::RecordArgs;
-use crate::output::{header, Format, Table};
+use crate::cli::RecordArgs;
+use crate::io::{header, Format, Table};
 
 /// Arguments of `searisk comfort`.
 #[derive(Args, Debug)]

@@ -10,10 +10,10 @@ use searisk::statistics::quadrature::DEFAULT_INTERVALS;
 use searisk::statistics::{FrequencyGrid, ShortTerm};
 use searisk::Ship;
 
-use crate::commands::{point_name, roll_header, sea_header};
+use crate::cli::{RollArgs, SeaArgs};
+use crate::commands::common::{point_name, roll_header, sea_header};
 use crate::inputs::{self, OmegaRange};
-use crate::output::{header, Format, Table};
-use crate::{RollArgs, SeaArgs};
+use crate::io::{header, Format, Table};
 
 /// Arguments of `searisk criteria`.
 #[derive(Args, Debug)]

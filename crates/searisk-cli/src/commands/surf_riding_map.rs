@@ -3,63 +3,17 @@
 //! threshold overlaid. The columns are those of `broach-map`.
 
 use std::path::PathBuf;
-use std::str::FromStr;
 
 use anyhow::{bail, Result};
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 use searisk::broaching::surf_riding::{melnikov_threshold, surge_force_amplitude};
 use searisk::broaching::surge_map::{surf_riding_map, MapCase, RunTiming, Zone};
 
-use crate::output::{write_files, Format};
+use crate::commands::common::zones_table;
+use crate::inputs::Linspace;
+use crate::io::{write_files, Format};
 use crate::plot::{self, Series};
-
-/// `A:B:N`: N values from A to B inclusive.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Linspace {
-    /// First value.
-    pub lo: f64,
-    /// Last value.
-    pub hi: f64,
-    /// Number of values (≥ 2).
-    pub n: usize,
-}
-
-impl FromStr for Linspace {
-    type Err = String;
-    fn from_str(s: &str) -> std::result::Result<Self, String> {
-        let v = crate::inputs::colon_numbers(s)?;
-        let [lo, hi, n] = v[..] else {
-            return Err(format!("`{s}`: expected A:B:N"));
-        };
-        if !(lo.is_finite() && hi.is_finite())
-            || hi <= lo
-            || n.fract() != 0.0
-            || !(2.0..=400.0).contains(&n)
-        {
-            return Err(format!("`{s}`: need finite A < B and 2 ≤ N ≤ 400"));
-        }
-        Ok(Linspace {
-            lo,
-            hi,
-            n: n as usize,
-        })
-    }
-}
-
-impl Linspace {
-    /// The values.
-    pub fn values(&self) -> Vec<f64> {
-        (0..self.n)
-            .map(|i| self.lo + (self.hi - self.lo) * i as f64 / (self.n - 1) as f64)
-            .collect()
-    }
-
-    /// The grid step.
-    pub fn step(&self) -> f64 {
-        (self.hi - self.lo) / (self.n - 1) as f64
-    }
-}
+use crate::progress;
 
 /// Arguments of `searisk surf-riding-map`.
 #[derive(Args, Debug)]
@@ -91,7 +45,7 @@ pub fn run(a: &SurfMapArgs) -> Result<String> {
         );
     };
     let r = searisk::error::require_in("--lambda-over-l", a.lambda_over_l, 0.2, 10.0, false, "")?;
-    let hull = crate::hull::load_hull(&ship, &a.ship)?;
+    let hull = crate::commands::hull::load_hull(&ship, &a.ship)?;
     let l = ship.lpp;
     let force = |lam: f64, h: f64| surge_force_amplitude(&hull, ship.rho, ship.g, lam, h);
     let (ss, fs) = (a.steepness.values(), a.fn_range.values());
@@ -108,11 +62,7 @@ pub fn run(a: &SurfMapArgs) -> Result<String> {
             })
         })
         .collect();
-    let bar = ProgressBar::new(cases.len() as u64);
-    bar.set_style(
-        ProgressStyle::with_template("surf-riding map [{bar:40}] {pos}/{len} runs")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
+    let bar = progress::bar(cases.len() as u64, "surf-riding map runs");
     let zones = surf_riding_map(
         &model,
         l,
@@ -128,7 +78,7 @@ pub fn run(a: &SurfMapArgs) -> Result<String> {
         "zone: none or surf-riding (surge only; broaching and capsize: searisk broach-map)".into(),
         "columns as broach-map: hs_over_lambda = H/lambda, fn = nominal calm-water Froude number".into(),
     ];
-    let t = crate::broach_map::zones_table(
+    let t = zones_table(
         &extra,
         cases
             .iter()

@@ -4,7 +4,6 @@
 
 use anyhow::Result;
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 
 use searisk::broaching::broach_map::{boundary, broach_map, zone_counts, BroachCase};
@@ -14,10 +13,12 @@ use searisk::broaching::surf_riding::{melnikov_threshold, surge_force_amplitude}
 use searisk::error::require_in;
 use searisk::ship::Ship;
 
-use crate::broach::{coefficient_note, load, wave, Loaded, ModelArgs};
-use crate::output::{header, write_files, Format, Table};
+use crate::commands::broach::{coefficient_note, load, wave, Loaded, ModelArgs};
+use crate::commands::common::zones_table;
+use crate::inputs::Linspace;
+use crate::io::{header, write_files, Format, Table};
 use crate::plot::{self, Series};
-use crate::surf_map::Linspace;
+use crate::progress;
 
 /// Arguments of `searisk broach-map`.
 #[derive(Args, Debug)]
@@ -50,7 +51,7 @@ pub struct BroachMapArgs {
 }
 
 /// `searisk broach-map`.
-pub fn run_map(a: &BroachMapArgs) -> Result<String> {
+pub fn run(a: &BroachMapArgs) -> Result<String> {
     let l = load(&a.ship)?;
     let (opts, rule) = a.model.options(0.5)?;
     let (ss, fs) = (a.hs_over_lambda.values(), a.froude.values());
@@ -81,11 +82,7 @@ pub fn run_map(a: &BroachMapArgs) -> Result<String> {
             }
         }
     }
-    let bar = ProgressBar::new(cases.len() as u64);
-    bar.set_style(
-        ProgressStyle::with_template("broach map [{bar:40}] {pos}/{len} runs, {eta} left")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
+    let bar = progress::bar(cases.len() as u64, "broach map runs");
     let outcomes = broach_map(&l.vessel, &cases, &|w| rule.apply(opts, w), &|d, _| {
         bar.set_position(d as u64)
     })?;
@@ -141,34 +138,6 @@ pub fn run_map(a: &BroachMapArgs) -> Result<String> {
     write_files(&a.out, &refs, text, Format::Table)
 }
 
-/// The `zones.csv` table (`hs_over_lambda,lambda_over_l,fn,heading_deg,zone`, names fixed by
-/// the issue), shared with `surf-riding-map`.
-pub(crate) fn zones_table(
-    extra: &[String],
-    rows: impl Iterator<Item = (f64, f64, f64, f64, Zone)>,
-) -> Table {
-    let mut t = Table::new(
-        header(extra),
-        &[
-            "hs_over_lambda",
-            "lambda_over_l",
-            "fn",
-            "heading_deg",
-            "zone",
-        ],
-    );
-    for (s, r, f, h, z) in rows {
-        t.rows.push(vec![
-            s.into(),
-            r.into(),
-            f.into(),
-            h.into(),
-            z.name().into(),
-        ]);
-    }
-    t
-}
-
 fn boundaries_table(cases: &[BroachCase], outcomes: &[Outcome], extra: &[String]) -> Table {
     let mut t = Table::new(
         header(&[
@@ -187,7 +156,7 @@ fn boundaries_table(cases: &[BroachCase], outcomes: &[Outcome], extra: &[String]
     );
     let [surf, broach, capsize] =
         [Zone::SurfRiding, Zone::Broaching, Zone::Capsize].map(|z| boundary(cases, outcomes, z));
-    let cell = |v: Option<f64>| v.map_or(crate::output::Cell::Empty, Into::into);
+    let cell = |v: Option<f64>| v.map_or(crate::io::Cell::Empty, Into::into);
     for ((a, b), c) in surf.iter().zip(&broach).zip(&capsize) {
         t.rows.push(vec![
             a.0.into(),
@@ -265,7 +234,7 @@ pub fn assess_lines(ship: &Ship, ship_path: &std::path::Path) -> Result<Vec<Stri
     if ship.hull.is_none() || ship.propulsion.is_none() {
         return Ok(Vec::new());
     }
-    let hull = crate::hull::load_hull(ship, ship_path)?;
+    let hull = crate::commands::hull::load_hull(ship, ship_path)?;
     let vessel = Vessel::new(ship, &hull)?;
     let (r, s) = (1.5, 1.0 / 20.0);
     let service = ship.service_speed.map(|v| ship.froude(v));

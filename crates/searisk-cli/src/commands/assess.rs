@@ -5,7 +5,6 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 use searisk::criteria::operability::PeriodRule;
 use searisk::seakeeping::{Quantity, ResponseId, ResponseModel};
 use searisk::statistics::quadrature::DEFAULT_INTERVALS;
@@ -15,14 +14,15 @@ use searisk::waves::spectrum::Period;
 use searisk::waves::{Spectrum, Spreading};
 use searisk::Ship;
 
-use crate::commands::{
-    is, push_stat_rows, rao_cells, roll_header, sea_header, RAO_COLUMNS, STATS_COLUMNS,
-};
+use crate::cli::RollArgs;
+use crate::commands::common::{is, push_stat_rows, roll_header, sea_header};
+use crate::commands::operability::Study;
+use crate::commands::rao::{rao_cells, RAO_COLUMNS};
+use crate::commands::stats::STATS_COLUMNS;
 use crate::inputs::{self, OmegaRange};
-use crate::operability::Study;
-use crate::output::{format_num, header, write_atomic, Cell, Table};
+use crate::io::{format_num, header, write_atomic, Cell, Table};
 use crate::plot::{self, Panel, Series};
-use crate::RollArgs;
+use crate::progress;
 
 /// Arguments of `searisk assess`.
 #[derive(Args, Debug)]
@@ -152,12 +152,7 @@ fn value(
 pub fn run(a: &AssessArgs) -> Result<String> {
     let cfg = Assessment::from_args(a)?;
     let ship = &cfg.ship;
-    let bar = ProgressBar::new(0);
-    bar.set_style(
-        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} directions")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    bar.set_message("statistics");
+    let bar = progress::bar(0, "statistics directions");
     let rows = cfg.compute(|done, total| {
         bar.set_length(total as u64);
         bar.set_position(done as u64);
@@ -167,7 +162,7 @@ pub fn run(a: &AssessArgs) -> Result<String> {
     let mut extra = vec![format!("ship: {}", ship.name)];
     extra.extend(sea_header(&cfg.sea, &cfg.grid, cfg.exposure / 3600.0));
     extra.push(roll_header(ship));
-    extra.push(crate::commands::MSI_NOTE.to_string());
+    extra.push(crate::commands::common::MSI_NOTE.to_string());
 
     // Long table of every statistic.
     let mut cols = vec!["speed_kn", "heading_deg"];
@@ -408,10 +403,10 @@ pub fn run(a: &AssessArgs) -> Result<String> {
     out.push('\n');
     let ship_path = a.ship.as_deref().unwrap_or(std::path::Path::new("."));
     let lines = [
-        crate::sgisc::assess_lines(ship, ship_path)?,
-        crate::broach_map::assess_lines(ship, ship_path)?,
+        crate::commands::sgisc::assess_lines(ship, ship_path)?,
+        crate::commands::broach_map::assess_lines(ship, ship_path)?,
         vec![String::new()],
-        crate::risk::assess_lines(ship, a.ship.as_deref())?,
+        crate::commands::risk::assess_lines(ship, a.ship.as_deref())?,
     ];
     for line in lines.concat() {
         out.push_str(&line);

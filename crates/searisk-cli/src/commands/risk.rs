@@ -16,11 +16,11 @@ use searisk::risk::profile::Profile;
 use searisk::statistics::FrequencyGrid;
 use searisk::Ship;
 
-use crate::output::{header, write_files, Cell, Format, Table};
+use crate::io::{header, write_files, Cell, Format, Table};
 
 /// The example profile of the built-in ship, for `assess`.
-pub const IRISH_SEA_TOML: &str = include_str!("../../../profiles/irish-sea.toml");
-const IRISH_SEA_SCATTER: &str = include_str!("../../../profiles/irish-sea-scatter.csv");
+pub const IRISH_SEA_TOML: &str = include_str!("../../../../profiles/irish-sea.toml");
+const IRISH_SEA_SCATTER: &str = include_str!("../../../../profiles/irish-sea-scatter.csv");
 
 /// Arguments of `searisk risk`.
 #[derive(Args, Debug)]
@@ -47,7 +47,7 @@ pub fn load_profile(text: &str, dir: &Path) -> Result<Profile> {
     Ok(Profile::from_toml(text, |name| {
         let path = dir.join(name);
         if name == "builtin:irish-sea" || (name == "irish-sea-scatter.csv" && !path.exists()) {
-            return crate::operability::parse_scatter(
+            return crate::io::scatter::parse_scatter(
                 IRISH_SEA_SCATTER,
                 "built-in irish-sea-scatter.csv",
             )
@@ -56,7 +56,7 @@ pub fn load_profile(text: &str, dir: &Path) -> Result<Profile> {
         if let Some(b) = name.strip_prefix("builtin:") {
             return searisk::risk::scatter::builtin(b);
         }
-        crate::operability::read_scatter(&path).map_err(|e| searisk::Error::Parse(format!("{e:#}")))
+        crate::io::scatter::read_scatter(&path).map_err(|e| searisk::Error::Parse(format!("{e:#}")))
     })?)
 }
 
@@ -93,7 +93,7 @@ pub fn evaluate_with(
     let set = crate::inputs::criteria_set(&profile.criteria, ship.lpp)?;
     let hull = match (&ship.hull, &ship.propulsion, profile.loss_of_control) {
         (_, _, LossOfControl::Off) | (None, ..) | (_, None, _) => None,
-        _ => Some(crate::hull::load_hull(
+        _ => Some(crate::commands::hull::load_hull(
             ship,
             ship_path.unwrap_or(Path::new(".")),
         )?),
@@ -378,32 +378,4 @@ fn files(
         ("vbm_long_term.svg".into(), vbm_svg),
         ("risk_matrix.svg".into(), svg),
     ])
-}
-
-/// Arguments of `searisk scatter`.
-#[derive(Args, Debug)]
-pub struct ScatterArgs {
-    /// `dnv-north-atlantic` (or `iacs-north-atlantic`, which needs the transcribed table).
-    #[arg(long, value_name = "NAME")]
-    pub builtin: String,
-    /// Output format.
-    #[arg(long, value_enum, default_value = "csv")]
-    pub format: Format,
-}
-
-/// `searisk scatter`.
-pub fn run_scatter(a: &ScatterArgs) -> Result<String> {
-    let cells = searisk::risk::scatter::builtin(&a.builtin)?;
-    let mut t = Table::new(
-        header(&[
-            format!("built-in scatter diagram {}: probabilities sum to 1", a.builtin),
-            "DNV-RP-C205 North Atlantic joint model (Weibull Hs, log-normal Tz|Hs) on the IACS class grid; coefficients [to verify against the primary text]".into(),
-        ]),
-        &["hs_m", "tz_s", "probability"],
-    );
-    for c in cells {
-        t.rows
-            .push(vec![c.hs.into(), c.tz.into(), c.probability.into()]);
-    }
-    t.render(a.format)
 }

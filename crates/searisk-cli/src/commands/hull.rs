@@ -10,7 +10,7 @@ use searisk::hull::Hull;
 use searisk::ship::HullSource;
 use searisk::Ship;
 
-use crate::output::{header, write_atomic, Format, Table};
+use crate::io::{header, write_atomic, Format, Table};
 use crate::plot::{self, Panel, Series};
 
 /// The hull of a ship file: generated, or read from its offsets file (relative to the ship

@@ -10,9 +10,9 @@ use searisk::statistics::events::{green_water, slamming};
 use searisk::statistics::{FrequencyGrid, SeaState, ShortTerm};
 use searisk::Ship;
 
-use crate::output::{header, Table};
+use crate::io::records::Record;
+use crate::io::{header, Table};
 use crate::plot::{Panel, Series};
-use crate::records::Record;
 
 /// Measured H1 (response per wave channel) against the predicted |Φ| at the wave frequency of
 /// each encounter-frequency bin, where that frequency is unique (head and beam seas; following

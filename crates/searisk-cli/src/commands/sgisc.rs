@@ -10,7 +10,7 @@ use searisk::broaching::surf_riding::{
     level1_vulnerable, melnikov_threshold, surge_force_amplitude, surge_force_on_stations,
 };
 
-use crate::output::{header, write_atomic, Format, Table};
+use crate::io::{header, write_atomic, Format, Table};
 
 /// `searisk sgisc` subcommands.
 #[derive(Subcommand, Debug)]
@@ -65,7 +65,7 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
         (None, ..) => reason = Some("no [hull] table in the ship file".to_string()),
         (_, None, _) => reason = Some("no [propulsion] table in the ship file".to_string()),
         (Some(_), Some(model), scatter) => {
-            let hull = crate::hull::load_hull(&ship, &a.ship)?;
+            let hull = crate::commands::hull::load_hull(&ship, &a.ship)?;
             let stations = hull.station_data();
             let critical = |r: f64, s: f64| -> searisk::Result<f64> {
                 let lambda = r * l;
@@ -73,7 +73,7 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
                 Ok(melnikov_threshold(model, f, lambda, l, ship.g)?.froude)
             };
             let sea: Vec<SeaCell> = match scatter {
-                Some(p) => crate::operability::read_scatter(p)?
+                Some(p) => crate::io::scatter::read_scatter(p)?
                     .into_iter()
                     .map(|c| SeaCell {
                         hs: c.hs,
@@ -193,7 +193,7 @@ pub fn assess_lines(ship: &searisk::Ship, ship_path: &std::path::Path) -> Result
         lines.push("  Level 2 needs [hull] and [propulsion] in the ship file".into());
         return Ok(lines);
     };
-    let hull = crate::hull::load_hull(ship, ship_path)?;
+    let hull = crate::commands::hull::load_hull(ship, ship_path)?;
     let mut parts = Vec::new();
     for r in [1.0, 1.5, 2.0, 3.0] {
         let lambda = r * ship.lpp;

@@ -1,14 +1,12 @@
 //! `searisk operability`: limiting significant wave height over speeds × headings for a criteria
 //! set, the polar diagrams, and percentage operability over a scatter diagram.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{ensure, Context, Result};
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 use searisk::criteria::operability::{
-    operability_grid, percentage_operability, OperabilityGrid, PeriodRule, ScatterCell, SeaModel,
-    HS_BRACKET,
+    operability_grid, percentage_operability, OperabilityGrid, PeriodRule, SeaModel, HS_BRACKET,
 };
 use searisk::criteria::sets::CriteriaSet;
 use searisk::error::require_in;
@@ -16,11 +14,13 @@ use searisk::statistics::quadrature::DEFAULT_INTERVALS;
 use searisk::statistics::FrequencyGrid;
 use searisk::Ship;
 
-use crate::commands::roll_header;
+use crate::cli::RollArgs;
+use crate::commands::common::roll_header;
 use crate::inputs::{self, OmegaRange};
-use crate::output::{format_num, header, write_atomic, Format, Table};
+use crate::io::scatter::read_scatter;
+use crate::io::{format_num, header, write_atomic, Format, Table};
 use crate::plot::{self, Series};
-use crate::RollArgs;
+use crate::progress;
 
 /// Arguments of `searisk operability`.
 #[derive(Args, Debug)]
@@ -141,12 +141,7 @@ impl Study {
 
     /// Computes the grid, with a progress bar on a terminal.
     pub fn compute(&self) -> Result<OperabilityGrid> {
-        let bar = ProgressBar::new(0);
-        bar.set_style(
-            ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} cells")
-                .unwrap_or_else(|_| ProgressStyle::default_bar()),
-        );
-        bar.set_message("operability");
+        let bar = progress::bar(0, "operability cells");
         let g = operability_grid(
             &self.ship,
             &self.set,
@@ -256,50 +251,6 @@ fn slug(s: &str) -> String {
         }
     }
     out.trim_matches('_').to_string()
-}
-
-/// Reads a scatter-diagram CSV (`hs_m,tz_s,probability`; `#` lines are comments).
-pub fn read_scatter(path: &Path) -> Result<Vec<ScatterCell>> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("reading scatter diagram {}", path.display()))?;
-    parse_scatter(&text, &path.display().to_string())
-}
-
-/// Parses scatter CSV text (`hs_m,tz_s,probability`, `#` comments); `origin` names it in
-/// errors.
-pub fn parse_scatter(text: &str, origin: &str) -> Result<Vec<ScatterCell>> {
-    let path = std::path::Path::new(origin);
-    let mut rdr = csv::ReaderBuilder::new()
-        .comment(Some(b'#'))
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
-    let headers = rdr.headers()?.clone();
-    let col = |name: &str| {
-        headers.iter().position(|h| h == name).with_context(|| {
-            format!(
-                "{}: missing column `{name}` (need hs_m,tz_s,probability)",
-                path.display()
-            )
-        })
-    };
-    let (ih, it, ip) = (col("hs_m")?, col("tz_s")?, col("probability")?);
-    let mut cells = Vec::new();
-    for (k, rec) in rdr.records().enumerate() {
-        let rec = rec.with_context(|| format!("{}: row {}", path.display(), k + 2))?;
-        let num = |i: usize, name: &str| -> Result<f64> {
-            rec.get(i)
-                .unwrap_or("")
-                .parse::<f64>()
-                .with_context(|| format!("{}: row {}, column {name}", path.display(), k + 2))
-        };
-        cells.push(ScatterCell {
-            hs: num(ih, "hs_m")?,
-            tz: num(it, "tz_s")?,
-            probability: num(ip, "probability")?,
-        });
-    }
-    ensure!(!cells.is_empty(), "{}: no rows", path.display());
-    Ok(cells)
 }
 
 /// `searisk operability`.

@@ -16,7 +16,7 @@ use searisk::error::require_in;
 use searisk::hull::Hull;
 use searisk::ship::Ship;
 
-use crate::output::{header, write_atomic, Format, Table};
+use crate::io::{header, write_atomic, Format, Table};
 use crate::plot::{self, Series};
 
 /// Model, timing and event options shared by `broach` and `broach-map`.
@@ -180,7 +180,7 @@ pub(crate) fn load(path: &std::path::Path) -> Result<Loaded> {
             path.display()
         );
     }
-    let hull = crate::hull::load_hull(&ship, path)?;
+    let hull = crate::commands::hull::load_hull(&ship, path)?;
     let vessel = Vessel::new(&ship, &hull)?;
     Ok(Loaded { ship, hull, vessel })
 }
@@ -237,7 +237,7 @@ pub(crate) fn coefficient_note(l: &Loaded) -> String {
 }
 
 /// `searisk broach`.
-pub fn run_one(a: &BroachArgs) -> Result<String> {
+pub fn run(a: &BroachArgs) -> Result<String> {
     let l = load(&a.ship)?;
     let (lambda, height) = wave(&l.ship, a.hs_over_lambda, a.lambda_over_l)?;
     let heading = require_in("--heading-deg", a.heading_deg, -180.0, 180.0, false, "deg")?;
@@ -335,7 +335,7 @@ pub fn run_one(a: &BroachArgs) -> Result<String> {
     }
     t.rows.push(vec![
         "event_time_s".into(),
-        event.map_or(crate::output::Cell::Empty, Into::into),
+        event.map_or(crate::io::Cell::Empty, Into::into),
         "s".into(),
     ]);
     t.render(a.format)

@@ -1,0 +1,232 @@
+//! The argument definitions shared by several commands, the subcommand list and the dispatch.
+//! Each subcommand's own arguments and its `run` live in `crate::commands::<command>`.
+//!
+//! Exit codes: 0 success; 1 bad input or a numerical failure (the message names the field, the
+//! value and the allowed range); 2 usage error (unknown option, malformed argument).
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+
+use crate::commands;
+
+const ABOUT: &str = "Early-design seakeeping risk for ships: closed-form motions, accelerations, relative motion and \
+wave bending moment (Jensen, Mansour & Olsen 2004), decoupled roll, short-term statistics in JONSWAP seas, \
+extremes, slamming and green water, human-response criteria (MSI, MII, NORDFORSK 1987) and operability; \
+hull hydrostatics, GZ in waves, IMO surf-riding checks and time-domain broaching models; risk and cost over \
+an operational profile (IMO FSA risk matrix) and design studies.\n\nConventions: SI units; x forward from amidships, y to port, z up from the calm waterline; pitch \
+positive bow down; roll positive starboard down; heading 180 deg = head seas, 90 = beam seas (waves from \
+starboard), 0 = following seas (broach and broach-map: heading from the wave direction, 0 = waves from \
+dead astern).";
+
+#[derive(Parser, Debug)]
+#[command(name = "searisk", version, about = ABOUT, long_about = ABOUT)]
+pub struct Cli {
+    #[command(subcommand)]
+    /// The subcommand.
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Validate a ship file and print its particulars and derived values (Δ, C_B, B/T, Fn).
+    #[command(allow_negative_numbers = true)]
+    Ship(commands::ship::ShipArgs),
+    /// Print a wave spectrum S(ω) [m²·s/rad] on a frequency grid.
+    #[command(allow_negative_numbers = true)]
+    Spectrum(commands::spectrum::SpectrumArgs),
+    /// Transfer functions (RAOs) per metre of wave amplitude at one speed and heading.
+    #[command(allow_negative_numbers = true)]
+    Rao(commands::rao::RaoArgs),
+    /// Short-term statistics in one sea state: standard deviations, periods, extremes, slamming
+    /// and green-water probabilities and rates.
+    #[command(allow_negative_numbers = true)]
+    Stats(commands::stats::StatsArgs),
+    /// The main job: a ship over speeds × headings in a sea state, with a summary, CSV files and
+    /// SVG plots. With no arguments it runs the built-in SuperSeaCat 3.
+    #[command(allow_negative_numbers = true)]
+    Assess(commands::assess::AssessArgs),
+    /// Check a criteria set (NORDFORSK 1987, STANAG 4154 or a TOML file) in one condition:
+    /// pass or fail per criterion with its margin.
+    #[command(allow_negative_numbers = true)]
+    Criteria(commands::criteria::CriteriaArgs),
+    /// Limiting significant wave height over speeds × headings for a criteria set, with polar
+    /// diagrams; percentage operability over a scatter diagram.
+    #[command(allow_negative_numbers = true)]
+    Operability(commands::operability::OperabilityArgs),
+    /// Spectra (Welch, scipy conventions) and statistics of a measured record.
+    #[command(allow_negative_numbers = true)]
+    Analyze(commands::analyze::AnalyzeArgs),
+    /// Transfer function (H1) and coherence between a wave channel and a response channel.
+    #[command(name = "rao-from-records", allow_negative_numbers = true)]
+    RaoFromRecords(commands::rao_from_records::RaoFromRecordsArgs),
+    /// A synthetic trial record through the closed-form transfer functions (wave, heave, pitch,
+    /// roll, vertical acceleration at the points).
+    #[command(name = "simulate-record", allow_negative_numbers = true)]
+    SimulateRecord(commands::simulate_record::SimulateArgs),
+    /// Hold a record against the closed-form prediction: significant values and spectra.
+    #[command(allow_negative_numbers = true)]
+    Compare(commands::compare::CompareArgs),
+    /// Estimate Hs, Tp and the relative wave heading from ship motions (wave buoy analogy).
+    #[command(name = "estimate-sea", allow_negative_numbers = true)]
+    EstimateSea(commands::estimate_sea::EstimateArgs),
+    /// ISO 2631 weighted RMS, VDV, MSDV and MSI of acceleration records; band levels.
+    #[command(allow_negative_numbers = true)]
+    Comfort(commands::comfort::ComfortArgs),
+    /// Hydrostatics of the ship's hull ([hull] table), and GZ in calm water or in a wave.
+    #[command(allow_negative_numbers = true)]
+    Hull(commands::hull::HullArgs),
+    /// IMO second-generation intact stability checks (surf-riding/broaching).
+    #[command(subcommand)]
+    Sgisc(commands::sgisc::SgiscCommand),
+    /// Where the ship surf-rides in following seas: simulated zones over H/λ × Fn at one λ/L,
+    /// with the Melnikov threshold.
+    #[command(name = "surf-riding-map", allow_negative_numbers = true)]
+    SurfRidingMap(commands::surf_riding_map::SurfMapArgs),
+    /// One run of a broaching model (4-DOF or the report's roll–yaw) in a regular following or
+    /// quartering wave, classified as none, surf-riding, broaching or capsize.
+    #[command(allow_negative_numbers = true)]
+    Broach(commands::broach::BroachArgs),
+    /// Zones of the broaching model over H/λ × λ/L × Fn × heading, in parallel, with maps.
+    #[command(name = "broach-map", allow_negative_numbers = true)]
+    BroachMap(commands::broach_map::BroachMapArgs),
+    /// Event frequencies per hazard, the FSA risk table and the expected annual cost of a ship
+    /// on an operational profile.
+    #[command(allow_negative_numbers = true)]
+    Risk(commands::risk::RiskArgs),
+    /// The built-in wave scatter diagrams (`hs_m,tz_s,probability`).
+    Scatter(commands::scatter::ScatterArgs),
+    /// Built-in design studies (the report's parametric study).
+    #[command(subcommand)]
+    Study(commands::study::StudyCommand),
+    /// A design sweep over ship-file keys, speeds, headings and profiles, in parallel.
+    Sweep(commands::sweep::SweepArgs),
+}
+
+/// The sea state's period: exactly one of --tp, --tz, --ts.
+#[derive(Args, Debug, Clone)]
+#[group(required = true, multiple = false)]
+pub struct PeriodArgs {
+    /// Peak period T_p [s].
+    #[arg(long, value_name = "T")]
+    pub tp: Option<f64>,
+    /// Zero up-crossing period T_z [s].
+    #[arg(long, value_name = "T")]
+    pub tz: Option<f64>,
+    /// Mean period T_S = T₁ [s] (the report's generalized JONSWAP parameter).
+    #[arg(long, value_name = "T")]
+    pub ts: Option<f64>,
+}
+
+/// Ship, speed and heading, shared by `rao` and `stats`.
+#[derive(Args, Debug, Clone)]
+pub struct ConditionArgs {
+    /// Ship file (TOML; see docs/ship-file.md).
+    #[arg(long, value_name = "FILE")]
+    pub ship: PathBuf,
+    /// Ship speed [kn], 0 up to Froude number 1.0.
+    #[arg(long, value_name = "V")]
+    pub speed_kn: f64,
+    /// Heading β [deg]: 180 head seas, 90 beam seas (waves from starboard), 0 following seas
+    /// (0–360; vertical responses on the centreline are port/starboard symmetric, roll changes
+    /// sign).
+    #[arg(long, value_name = "BETA")]
+    pub heading_deg: f64,
+    /// Points (names from the ship file) for point quantities; default all points.
+    #[arg(long = "point", value_name = "NAME")]
+    pub points: Vec<String>,
+    #[command(flatten)]
+    pub roll: RollArgs,
+}
+
+/// Roll damping override, shared by the commands that compute roll.
+#[derive(Args, Debug, Clone)]
+pub struct RollArgs {
+    /// Viscous roll damping as a fraction MU of critical, 0–1, added to the Frank-fit potential
+    /// damping (R9). Default: the ship file's [roll] damping_fraction, else 0.05 (a cautious
+    /// value from roll-decay experience; see docs/ship-file.md).
+    #[arg(long, value_name = "MU")]
+    pub roll_damping_fraction: Option<f64>,
+}
+
+/// One sea state, shared by `stats` and `criteria`.
+#[derive(Args, Debug, Clone)]
+pub struct SeaArgs {
+    /// Significant wave height H_s [m].
+    #[arg(long, value_name = "H")]
+    pub hs: f64,
+    /// Sea-state period: --tp selects the DNV JONSWAP; --ts or --tz the report's generalized
+    /// JONSWAP (eq. 6.6 converts T_z).
+    #[command(flatten)]
+    pub period: PeriodArgs,
+    /// Peak enhancement factor γ, 1 to 6.
+    #[arg(long, value_name = "G", default_value_t = 3.3)]
+    pub gamma: f64,
+    /// cosⁿ spreading exponent (even, 2–100): short-crested seas. Long-crested when omitted.
+    #[arg(long, value_name = "N")]
+    pub spreading_n: Option<i64>,
+}
+
+/// Parses the arguments, runs the subcommand and prints its output.
+pub fn run() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Ship(a) => commands::ship::run(a),
+        Command::Spectrum(a) => commands::spectrum::run(a),
+        Command::Rao(a) => commands::rao::run(a),
+        Command::Stats(a) => commands::stats::run(a),
+        Command::Assess(a) => commands::assess::run(a),
+        Command::Criteria(a) => commands::criteria::run(a),
+        Command::Operability(a) => commands::operability::run(a),
+        Command::Analyze(a) => commands::analyze::run(a),
+        Command::RaoFromRecords(a) => commands::rao_from_records::run(a),
+        Command::SimulateRecord(a) => commands::simulate_record::run(a),
+        Command::Compare(a) => commands::compare::run(a),
+        Command::EstimateSea(a) => commands::estimate_sea::run(a),
+        Command::Comfort(a) => commands::comfort::run(a),
+        Command::Hull(a) => commands::hull::run(a),
+        Command::Sgisc(c) => commands::sgisc::run(c),
+        Command::SurfRidingMap(a) => commands::surf_riding_map::run(a),
+        Command::Broach(a) => commands::broach::run(a),
+        Command::BroachMap(a) => commands::broach_map::run(a),
+        Command::Risk(a) => commands::risk::run(a),
+        Command::Scatter(a) => commands::scatter::run(a),
+        Command::Study(c) => commands::study::run(c),
+        Command::Sweep(a) => commands::sweep::run(a),
+    };
+    match result {
+        Ok(text) => {
+            print!("{text}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(1)
+        }
+    }
+}
+/// Record preparation shared by the record commands.
+#[derive(Args, Debug, Clone)]
+pub struct RecordArgs {
+    /// Resample to this frequency [Hz] by linear interpolation (needed for non-uniform time
+    /// stamps).
+    #[arg(long, value_name = "HZ")]
+    pub resample: Option<f64>,
+    /// Keep samples from this time [s].
+    #[arg(long, value_name = "S")]
+    pub start: Option<f64>,
+    /// Keep samples up to this time [s].
+    #[arg(long, value_name = "S")]
+    pub end: Option<f64>,
+    /// Remove each channel's least-squares line before the analysis (Welch also removes each
+    /// segment's mean, as scipy's default detrend "constant").
+    #[arg(long)]
+    pub detrend_linear: bool,
+    /// Model scale λ: Froude-scale the record to full scale (time × √λ, lengths × λ, …).
+    #[arg(long, value_name = "LAMBDA")]
+    pub scale: Option<f64>,
+    /// With --scale: the model was tested in fresh water (forces × 1025/1000).
+    #[arg(long)]
+    pub fresh_water: bool,
+}

@@ -1,0 +1,115 @@
+//! The `ship`, `spectrum`, `rao` and `stats` subcommands: thin adapters from arguments to the
+//! library and back to tables.
+
+use anyhow::{ensure, Result};
+use searisk::broaching::events::Zone;
+use searisk::statistics::summary::RowKind;
+use searisk::statistics::{FrequencyGrid, SeaState, StatRow};
+use searisk::Ship;
+
+use crate::io::{header, Cell, Table};
+
+/// The `point` column: the point's name, or `-`.
+pub fn point_name(ship: &Ship, point: Option<usize>) -> String {
+    point.map_or_else(|| "-".to_string(), |i| ship.points[i].name.clone())
+}
+
+/// The header lines describing a sea state and the integration.
+pub fn sea_header(sea: &SeaState, grid: &FrequencyGrid, hours: f64) -> Vec<String> {
+    let (lo, hi) = grid.range();
+    vec![
+        format!("sea: {}", sea.spectrum.describe()),
+        match sea.spreading {
+            None => "long-crested".to_string(),
+            Some(s) => format!("short-crested: cos^{} spreading over {} directions (weights sum to 1)", s.n(), sea.directions),
+        },
+        format!(
+            "omega range {lo}:{hi} rad/s ({} Simpson intervals); relative velocity and slamming depend on the upper limit",
+            grid.omega().len() - 1
+        ),
+        format!("exposure {hours} h: mpm = most probable largest (eq. 7.1, T_R = own zero-crossing period)"),
+        "slamming (7.2, V_cr = 0.093 sqrt(gL)) and green_water (7.3): probability per relative-motion cycle and rate per hour".to_string(),
+        "vbm_hog_surrogate / vbm_sag_surrogate: SURROGATE split by IACS UR S11 ratio, not the JM2002 correction".to_string(),
+    ]
+}
+
+/// Appends stats rows to a table whose first columns are `prefix`.
+pub fn push_stat_rows(t: &mut Table, ship: &Ship, rows: &[StatRow], prefix: &[Cell]) -> Result<()> {
+    for r in rows {
+        for v in [r.std, r.tz, r.mpm, r.probability, r.rate_per_hour]
+            .into_iter()
+            .flatten()
+        {
+            ensure!(v.is_finite(), "non-finite statistic for {}", r.kind.name());
+        }
+        let mut cells = prefix.to_vec();
+        cells.extend([
+            r.kind.name().into(),
+            point_name(ship, r.point).into(),
+            r.std.into(),
+            r.tz.into(),
+            r.mpm.into(),
+            r.probability.into(),
+            r.rate_per_hour.into(),
+            r.kind.unit().into(),
+        ]);
+        t.rows.push(cells);
+    }
+    Ok(())
+}
+
+/// What the `msi` rows are, for headers.
+pub const MSI_NOTE: &str =
+    "msi: motion sickness incidence over the exposure (McCauley et al. 1976), fraction 0-1 in \
+probability; acceleration measure = mean absolute 0.798 std, frequency = sqrt(m2/m0)/2pi";
+
+/// The header line describing the roll model and its damping.
+pub fn roll_header(ship: &Ship) -> String {
+    let m = ship.roll_model();
+    let r = &ship.roll;
+    format!(
+        "roll: decoupled closed form (R1-R9), natural period {:.2} s ({}), viscous damping {} of critical{}{}; \
+         lateral_acceleration = (g + (z - KG + T) omega_e^2) roll about the CoG: sway and yaw neglected",
+        m.natural_period(),
+        if r.natural_period.is_some() { "given" } else { "A44 = 0.014 rho L B^4" },
+        r.damping_fraction,
+        if r.damping_given { "" } else { " (default)" },
+        if r.quadratic_damping > 0.0 {
+            format!(", quadratic {} kN.m.s2 linearised per sea state", r.quadratic_damping / 1000.0)
+        } else {
+            String::new()
+        }
+    )
+}
+
+/// Whether a stats row is a given kind at a given point.
+pub fn is(r: &StatRow, kind: RowKind, point: Option<usize>) -> bool {
+    r.kind == kind && r.point == point
+}
+/// The `zones.csv` table (`hs_over_lambda,lambda_over_l,fn,heading_deg,zone`, names fixed by
+/// the issue), shared with `surf-riding-map`.
+pub(crate) fn zones_table(
+    extra: &[String],
+    rows: impl Iterator<Item = (f64, f64, f64, f64, Zone)>,
+) -> Table {
+    let mut t = Table::new(
+        header(extra),
+        &[
+            "hs_over_lambda",
+            "lambda_over_l",
+            "fn",
+            "heading_deg",
+            "zone",
+        ],
+    );
+    for (s, r, f, h, z) in rows {
+        t.rows.push(vec![
+            s.into(),
+            r.into(),
+            f.into(),
+            h.into(),
+            z.name().into(),
+        ]);
+    }
+    t
+}

@@ -1,0 +1,231 @@
+//! `searisk compare`: a record held against the closed-form prediction.
+
+use crate::commands::trial::*;
+use crate::inputs::{self};
+use crate::io::{header, write_files, Format, Table};
+use crate::plot::{self, Panel, Series};
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use searisk::seakeeping::{Quantity, ResponseId};
+use searisk::signal::fit::{binned_power, calibrate_roll_damping};
+use searisk::signal::transfer::absolute_frequencies;
+use searisk::signal::{welch, WelchOptions, Window};
+use searisk::statistics::SeaState;
+use searisk::waves::spectrum::Period;
+use searisk::waves::Spectrum;
+use std::path::PathBuf;
+
+/// Arguments of `searisk compare`.
+#[derive(Args, Debug)]
+pub struct CompareArgs {
+    #[command(flatten)]
+    pub trial: TrialArgs,
+    /// Relative wave heading [deg] (180 head seas).
+    #[arg(long, value_name = "BETA")]
+    pub heading_deg: f64,
+    /// Significant wave height [m]; with --tp. Without them the sea is estimated from the wave
+    /// channel (head and beam seas) or from the motions.
+    #[arg(long, value_name = "H", requires = "tp")]
+    pub hs: Option<f64>,
+    /// Peak period [s].
+    #[arg(long, value_name = "T", requires = "hs")]
+    pub tp: Option<f64>,
+    /// The wave channel for the sea-state estimate.
+    #[arg(long, value_name = "CH", default_value = "wave")]
+    pub wave: String,
+    /// Fit the viscous roll damping fraction to the roll channel (least squares).
+    #[arg(long)]
+    pub calibrate_roll: bool,
+    /// Output folder for comparison.csv and comparison.svg.
+    #[arg(long, value_name = "DIR", default_value = "searisk-out")]
+    pub out: PathBuf,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+}
+
+/// The sea from the wave channel: H_s = 4σ, T_p from the encounter-frequency peak mapped to
+/// the wave frequency (it must map to a single wave frequency).
+fn sea_from_wave(m: &Measured, name: &str, beta: f64, nperseg: usize) -> Result<(f64, f64)> {
+    let c = m.record.channel(name)?;
+    let p = welch(
+        &c.values,
+        m.record.fs,
+        &WelchOptions::new(Window::Hann, nperseg),
+    )?;
+    let k = p.peak_index();
+    let we = 2.0 * std::f64::consts::PI * p.frequency[k];
+    let roots = absolute_frequencies(we, m.speed, beta.cos(), m.ship.g);
+    let [w] = roots[..] else {
+        bail!(
+            "the wave record's peak at {:.3} Hz maps to {} wave frequencies at this speed and heading \
+             (following seas); give --hs and --tp",
+            p.frequency[k],
+            roots.len()
+        );
+    };
+    let (_, std) = searisk::signal::crossing::mean_std(&c.values);
+    Ok((4.0 * std, 2.0 * std::f64::consts::PI / w))
+}
+
+/// `searisk compare`.
+pub fn run(a: &CompareArgs) -> Result<String> {
+    let beta = inputs::heading(a.heading_deg)?;
+    let mut m = measure(&a.trial)?;
+    let (hs, tp, source) = match (a.hs, a.tp) {
+        (Some(h), Some(t)) => (h, t, "given".to_string()),
+        _ if m.record.channel(&a.wave).is_ok() => {
+            let (h, t) = sea_from_wave(&m, &a.wave, beta, a.trial.nperseg)?;
+            (
+                h,
+                t,
+                format!(
+                    "from the wave channel `{}` (Hs = 4 std, Tp from its peak)",
+                    a.wave
+                ),
+            )
+        }
+        _ => {
+            let e = estimate_from_motions(&m, &a.trial)?;
+            (
+                e.hs,
+                e.tp,
+                "estimated from the motions (wave buoy analogy)".to_string(),
+            )
+        }
+    };
+    let spectrum = Spectrum::jonswap(hs, Period::Peak(tp), a.trial.gamma).context("sea state")?;
+    let sea = SeaState::new(spectrum, inputs::spreading(a.trial.spreading_n)?);
+    let mut extra = a.trial.prep.describe(&m.record);
+    extra.push(format!("sea: {} ({source})", sea.spectrum.describe()));
+    if a.calibrate_roll {
+        let Some(roll) = m
+            .channels
+            .iter()
+            .find(|c| c.1.response.quantity == Quantity::Roll)
+        else {
+            bail!("--calibrate-roll: the record has no `roll` channel");
+        };
+        let mu = calibrate_roll_damping(
+            &m.ship,
+            &roll.1.power,
+            m.bins.df,
+            &sea,
+            &m.grid,
+            m.speed,
+            beta,
+        )?;
+        extra.push(format!(
+            "roll damping calibrated to the record: fraction of critical {mu:.4} (was {})",
+            m.ship.roll.damping_fraction
+        ));
+        m.ship.roll.damping_fraction = mu;
+        m.ship.roll.damping_given = true;
+    }
+    extra.push(crate::commands::common::roll_header(&m.ship));
+    let responses: Vec<ResponseId> = m.channels.iter().map(|c| c.1.response).collect();
+    let predicted = binned_power(&m.ship, &responses, &sea, &m.grid, m.speed, beta, m.bins);
+    let mut t = Table::new(
+        header(&extra),
+        &[
+            "channel",
+            "quantity",
+            "point",
+            "measured_std",
+            "predicted_std",
+            "ratio",
+            "measured_max",
+            "predicted_mpm",
+            "unit",
+        ],
+    );
+    let duration = m.record.channels[0].values.len() as f64 / m.record.fs;
+    let mut panels = Vec::new();
+    for ((name, mc, unit), pred) in m.channels.iter().zip(&predicted) {
+        let (ms, ps) = (
+            mc.power.iter().sum::<f64>().sqrt(),
+            pred.iter().sum::<f64>().sqrt(),
+        );
+        // Largest excursion from the mean in the record, and the most probable largest (7.1)
+        // of the prediction over the record's duration, T_R from the predicted m₀ and m₂.
+        let values = &m.record.channel(name)?.values;
+        let (mean, _) = searisk::signal::crossing::mean_std(values);
+        let measured_max = values.iter().fold(0.0f64, |a, v| a.max((v - mean).abs()));
+        let m2: f64 = pred
+            .iter()
+            .enumerate()
+            .map(|(k, p)| (2.0 * std::f64::consts::PI * k as f64 * m.bins.df).powi(2) * p)
+            .sum();
+        let tz = (ps > 0.0 && m2 > 0.0).then(|| 2.0 * std::f64::consts::PI * ps / m2.sqrt());
+        let mpm = searisk::statistics::extremes::most_probable_largest(ps, tz, duration).ok();
+        t.rows.push(vec![
+            name.clone().into(),
+            mc.response.quantity.name().into(),
+            crate::commands::common::point_name(&m.ship, mc.response.point).into(),
+            ms.into(),
+            ps.into(),
+            if ps > 0.0 { Some(ms / ps) } else { None }.into(),
+            measured_max.into(),
+            mpm.into(),
+            (*unit).into(),
+        ]);
+        let pts = |v: &[f64]| -> Vec<(f64, f64)> {
+            v.iter()
+                .enumerate()
+                .map(|(k, x)| (k as f64 * m.bins.df, x / m.bins.df))
+                .collect()
+        };
+        panels.push(Panel {
+            title: name.clone(),
+            x_label: "encounter frequency [Hz]".into(),
+            y_label: format!("PSD [{unit}2/Hz]"),
+            series: vec![
+                Series {
+                    label: "measured (Welch)".into(),
+                    points: pts(&mc.power),
+                },
+                Series {
+                    label: "searisk".into(),
+                    points: pts(pred),
+                },
+            ],
+        });
+    }
+    let svg = plot::panels(
+        &format!(
+            "{}: measured and predicted spectra",
+            a.trial.record.display()
+        ),
+        &panels,
+        2,
+    )?;
+    let mut files = vec![("comparison.csv", t.csv()?), ("comparison.svg", svg)];
+    if m.record.channel(&a.wave).is_ok() {
+        let chans: Vec<(String, ResponseId, &'static str)> = m
+            .channels
+            .iter()
+            .map(|(n, c, u)| (n.clone(), c.response, *u))
+            .collect();
+        let (rt, rp) = crate::commands::comparison::rao_comparison(
+            &m.ship,
+            &m.record,
+            &a.wave,
+            &chans,
+            m.speed,
+            beta,
+            a.trial.nperseg,
+            &extra,
+        )?;
+        files.push(("rao_comparison.csv", rt.csv()?));
+        files.push((
+            "rao_comparison.svg",
+            plot::panels("Transfer functions: measured H1 and searisk", &rp, 2)?,
+        ));
+    }
+    if let Some(et) = crate::commands::comparison::event_comparison(
+        &m.ship, &m.record, &sea, &m.grid, m.speed, beta, &extra,
+    )? {
+        files.push(("events_comparison.csv", et.csv()?));
+    }
+    write_files(&a.out, &files, t.render(a.format)?, a.format)
+}

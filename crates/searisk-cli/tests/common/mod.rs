@@ -1,0 +1,3 @@
+//! Fixtures shared by the integration tests and the validation example.
+
+pub mod pdstrip;
