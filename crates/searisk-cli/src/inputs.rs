@@ -15,8 +15,7 @@ use searisk::statistics::SeaState;
 
 /// Reads and validates a ship file; errors name the file.
 pub fn load_ship(path: &Path) -> Result<Ship> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("reading ship file {}", path.display()))?;
+    let text = crate::io::read_text(path, "ship file", crate::io::INPUT_FILE_LIMIT)?;
     Ship::from_toml(&text).with_context(|| format!("in ship file {}", path.display()))
 }
 
@@ -88,8 +87,7 @@ pub fn criteria_set(name_or_file: &str, lpp: f64) -> Result<CriteriaSet> {
             BUILTIN_SETS.join(", ")
         );
     }
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("reading criteria set {}", path.display()))?;
+    let text = crate::io::read_text(path, "criteria set", crate::io::INPUT_FILE_LIMIT)?;
     CriteriaSet::from_toml(&text).with_context(|| format!("in criteria set {}", path.display()))
 }
 

@@ -202,6 +202,11 @@ pub fn run(a: &AnalyzeArgs) -> Result<String> {
         let level: f64 = level
             .parse()
             .with_context(|| format!("--threshold {th}: `{level}` is not a number"))?;
+        anyhow::ensure!(
+            level.is_finite() && level.abs() <= crate::io::records::MAX_VALUE,
+            "--threshold {th}: the level must be a finite number of at most {:e} in magnitude",
+            crate::io::records::MAX_VALUE
+        );
         let c = r.channel(name)?;
         let factor = crate::io::records::unit(&c.unit_written).map_or(1.0, |u| u.1);
         let lv = level * factor;

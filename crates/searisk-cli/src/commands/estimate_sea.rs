@@ -36,6 +36,7 @@ pub fn run(a: &EstimateArgs) -> Result<String> {
         a.trial.gamma,
         m.channels.iter().map(|c| c.0.as_str()).collect::<Vec<_>>().join(", ")
     ));
+    extra.extend(m.excluded_note());
     extra.push("heading_deg: relative wave heading (180 head seas), on the side of --heading-deg; residual = \
         misfit / misfit of a zero prediction".into());
     let mut t = Table::new(header(&extra), &["hs_m", "tp_s", "heading_deg", "residual"]);
@@ -50,6 +51,7 @@ pub fn run(a: &EstimateArgs) -> Result<String> {
         let v = serde_json::json!({
             "hs_m": e.hs, "tp_s": e.tp, "heading_deg": heading, "residual": e.residual,
             "channels": m.channels.iter().map(|c| c.0.clone()).collect::<Vec<_>>(),
+            "excluded_channels": m.excluded,
         });
         return Ok(format!("{}\n", serde_json::to_string_pretty(&v)?));
     }

@@ -28,8 +28,7 @@ pub fn load_hull(ship: &Ship, ship_path: &Path) -> Result<Hull> {
             .expect("a generator hull source yields a hull")), // invariant: matched Generator above
         Some(HullSource::Offsets(f)) => {
             let p = ship_path.parent().unwrap_or(Path::new(".")).join(f);
-            let text = std::fs::read_to_string(&p)
-                .with_context(|| format!("reading offsets file {}", p.display()))?;
+            let text = crate::io::read_text(&p, "offsets file", crate::io::INPUT_FILE_LIMIT)?;
             parse_offsets(&text, ship.draught).with_context(|| format!("in offsets file {}", p.display()))
         }
     }

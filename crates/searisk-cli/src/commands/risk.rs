@@ -167,8 +167,7 @@ fn num(v: Option<u8>) -> Cell {
 /// `searisk risk`.
 pub fn run(a: &RiskArgs) -> Result<String> {
     let ship = crate::inputs::load_ship_or_builtin(a.ship.as_deref(), None)?;
-    let text = std::fs::read_to_string(&a.profile)
-        .with_context(|| format!("reading profile {}", a.profile.display()))?;
+    let text = crate::io::read_text(&a.profile, "profile", crate::io::INPUT_FILE_LIMIT)?;
     let dir = a.profile.parent().unwrap_or(Path::new("."));
     let profile =
         load_profile(&text, dir).with_context(|| format!("in profile {}", a.profile.display()))?;

@@ -25,14 +25,12 @@ pub struct SweepArgs {
 
 /// `searisk sweep`.
 pub fn run(a: &SweepArgs) -> Result<String> {
-    let text = std::fs::read_to_string(&a.study)
-        .with_context(|| format!("reading study {}", a.study.display()))?;
+    let text = crate::io::read_text(&a.study, "study", crate::io::INPUT_FILE_LIMIT)?;
     let dir = a.study.parent().unwrap_or(Path::new("."));
     let f =
         StudyFile::from_toml(&text).with_context(|| format!("in study {}", a.study.display()))?;
     let base_text = match &f.study.ship {
-        Some(p) => std::fs::read_to_string(dir.join(p))
-            .with_context(|| format!("reading ship file {}", dir.join(p).display()))?,
+        Some(p) => crate::io::read_text(&dir.join(p), "ship file", crate::io::INPUT_FILE_LIMIT)?,
         None => searisk::ship::SSC3_TOML.to_string(),
     };
     let base = base_file(&base_text)?;
@@ -54,8 +52,7 @@ pub fn run(a: &SweepArgs) -> Result<String> {
         .iter()
         .map(|p| {
             let path = dir.join(p);
-            let t = std::fs::read_to_string(&path)
-                .with_context(|| format!("reading profile {}", path.display()))?;
+            let t = crate::io::read_text(&path, "profile", crate::io::INPUT_FILE_LIMIT)?;
             let mut p =
                 crate::commands::risk::load_profile(&t, path.parent().unwrap_or(Path::new(".")))
                     .with_context(|| format!("in profile {}", path.display()))?;

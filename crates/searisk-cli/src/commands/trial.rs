@@ -84,6 +84,21 @@ pub(crate) struct Measured {
     pub(crate) bins: Bins,
     pub(crate) channels: Vec<(String, MeasuredChannel, &'static str)>,
     pub(crate) grid: FrequencyGrid,
+    /// Response channels left out because they carry no power (`NO_POWER_STD`).
+    pub(crate) excluded: Vec<String>,
+}
+
+impl Measured {
+    /// The header note naming the channels left out, if any.
+    pub(crate) fn excluded_note(&self) -> Option<String> {
+        (!self.excluded.is_empty()).then(|| {
+            format!(
+                "left out (standard deviation below {:e} in SI units, no power to fit): {}",
+                searisk::signal::fit::NO_POWER_STD,
+                self.excluded.join(", ")
+            )
+        })
+    }
 }
 
 pub(crate) fn measure(t: &TrialArgs) -> Result<Measured> {
@@ -92,6 +107,7 @@ pub(crate) fn measure(t: &TrialArgs) -> Result<Measured> {
     let record = t.prep.load(&t.record)?;
     let opt = WelchOptions::new(Window::Hann, t.nperseg);
     let mut channels = Vec::new();
+    let mut excluded = Vec::new();
     let mut bins = Bins { df: 0.0, n: 0 };
     for c in &record.channels {
         let Some(r) = response_for_channel(&ship, &c.name) else {
@@ -102,14 +118,24 @@ pub(crate) fn measure(t: &TrialArgs) -> Result<Measured> {
             df: p.resolution(),
             n: p.frequency.len(),
         };
-        channels.push((
-            c.name.clone(),
-            MeasuredChannel {
-                response: r,
-                power: p.real().iter().map(|v| v * bins.df).collect(),
-            },
-            c.unit,
-        ));
+        let mc = MeasuredChannel {
+            response: r,
+            power: p.real().iter().map(|v| v * bins.df).collect(),
+        };
+        if mc.has_power() {
+            channels.push((c.name.clone(), mc, c.unit));
+        } else {
+            excluded.push(c.name.clone());
+        }
+    }
+    if channels.is_empty() && !excluded.is_empty() {
+        bail!(
+            "{}: every response channel ({}) has a standard deviation below {:e} in SI units: no \
+             motion to compare or to estimate the sea from",
+            t.record.display(),
+            excluded.join(", "),
+            searisk::signal::fit::NO_POWER_STD
+        );
     }
     if channels.is_empty() {
         bail!(
@@ -126,6 +152,7 @@ pub(crate) fn measure(t: &TrialArgs) -> Result<Measured> {
         speed,
         bins,
         channels,
+        excluded,
         grid,
     })
 }

@@ -95,6 +95,13 @@ fn parse_header(h: &str, col: usize, source: &str) -> Result<(String, String)> {
     Ok((name, u))
 }
 
+/// The largest magnitude of a record value in SI units: far above any measured quantity
+/// (pressures in Pa reach 1e7), low enough that squares and sums in the spectra stay finite.
+pub const MAX_VALUE: f64 = 1e100;
+
+/// The most samples per channel after resampling (a 1 kHz record of 5.5 hours).
+pub const MAX_SAMPLES: usize = 20_000_000;
+
 /// Parses a record from CSV text; `source` names it in errors. `resample`: a new sampling
 /// frequency [Hz] (linear interpolation), which also accepts non-uniform time stamps.
 pub fn parse_record(text: &str, source: &str, resample: Option<f64>) -> Result<Record> {
@@ -154,7 +161,14 @@ pub fn parse_record(text: &str, source: &str, resample: Option<f64>) -> Result<R
         };
         time.push(num(0)?);
         for (j, c) in cols.iter_mut().enumerate() {
-            c.push(num(j + 1)? * specs[j].3);
+            let v = num(j + 1)? * specs[j].3;
+            ensure!(
+                v.abs() <= MAX_VALUE,
+                "{source}: line {line}, column `{}`: {v:e} in SI units is above the {MAX_VALUE:e} \
+                 allowed (spectra square and sum the values)",
+                &headers[j + 1]
+            );
+            c.push(v);
         }
     }
     ensure!(
@@ -182,7 +196,14 @@ pub fn parse_record(text: &str, source: &str, resample: Option<f64>) -> Result<R
                 fs_new.is_finite() && fs_new > 0.0,
                 "--resample {fs_new}: must be a positive frequency [Hz]"
             );
-            let m = ((time[n - 1] - time[0]) * fs_new).floor() as usize + 1;
+            let m = ((time[n - 1] - time[0]) * fs_new).floor() + 1.0;
+            ensure!(
+                m <= MAX_SAMPLES as f64,
+                "--resample {fs_new}: {m:e} samples over the record's {} s; at most {MAX_SAMPLES} \
+                 per channel (a lower frequency, or --start/--end)",
+                time[n - 1] - time[0]
+            );
+            let m = m as usize;
             let new_t: Vec<f64> = (0..m).map(|i| time[0] + i as f64 / fs_new).collect();
             let cols = cols.iter().map(|c| interpolate(&time, c, &new_t)).collect();
             (fs_new, cols)
@@ -229,20 +250,28 @@ fn interpolate(t: &[f64], y: &[f64], at: &[f64]) -> Vec<f64> {
 
 /// Reads a record file.
 pub fn read_record(path: &Path, resample: Option<f64>) -> Result<Record> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("reading record {}", path.display()))?;
+    let text = crate::io::read_text(path, "record", crate::io::RECORD_FILE_LIMIT)?;
     parse_record(&text, &path.display().to_string(), resample)
 }
 
 impl Record {
     /// Keeps the samples with start ≤ t ≤ end [s] (record time).
     pub fn select(&mut self, start: Option<f64>, end: Option<f64>) -> Result<()> {
+        for (flag, v) in [("--start", start), ("--end", end)] {
+            if let Some(v) = v {
+                ensure!(v.is_finite(), "{flag} {v}: must be a finite time [s]");
+            }
+        }
+        if let (Some(s), Some(e)) = (start, end) {
+            ensure!(e > s, "--end {e} must be after --start {s} [s]");
+        }
         let n = self.channels[0].values.len();
         let t = |i: usize| self.t0 + i as f64 / self.fs;
-        let i0 = start.map_or(0, |s| ((s - self.t0) * self.fs).ceil().max(0.0) as usize);
-        let i1 = end.map_or(n, |e| {
-            (((e - self.t0) * self.fs).floor() as usize + 1).min(n)
-        });
+        // Sample indices as floats clamped to [0, n] before the cast, so that times far
+        // outside the record (1e30 s) neither wrap nor overflow.
+        let index = |time: f64| ((time - self.t0) * self.fs).clamp(0.0, n as f64);
+        let i0 = start.map_or(0, |s| index(s).ceil() as usize);
+        let i1 = end.map_or(n, |e| (index(e).floor() as usize + 1).min(n));
         ensure!(
             i1 > i0 + 8,
             "--start/--end keep {} samples of {n} (record {} to {} s); a window needs at least 8",
@@ -281,8 +310,8 @@ impl Record {
     /// stretches by √λ (so f_s shrinks by √λ); each channel by its dimension's factor.
     pub fn froude_scale(&mut self, lambda: f64, density_ratio: f64) -> Result<()> {
         ensure!(
-            lambda.is_finite() && lambda > 0.0,
-            "--scale {lambda}: must be positive"
+            lambda.is_finite() && (1e-3..=1e3).contains(&lambda),
+            "--scale {lambda}: the model scale must be between 1e-3 and 1000"
         );
         let ts = Dimension::Time.froude_factor(lambda, density_ratio);
         self.fs /= ts;
@@ -290,6 +319,13 @@ impl Record {
         for c in &mut self.channels {
             let f = c.dimension.froude_factor(lambda, density_ratio);
             c.values.iter_mut().for_each(|v| *v *= f);
+            if let Some(v) = c.values.iter().find(|v| v.abs() > MAX_VALUE) {
+                bail!(
+                    "--scale {lambda}: channel `{}` reaches {v:e} at full scale, above the \
+                     {MAX_VALUE:e} allowed",
+                    c.name
+                );
+            }
         }
         Ok(())
     }

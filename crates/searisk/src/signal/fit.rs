@@ -27,6 +27,25 @@ pub struct MeasuredChannel {
     pub power: Vec<f64>,
 }
 
+/// The standard deviation in SI units (m, rad, m/s²) below which a channel carries no power
+/// worth fitting: 1e-6, two orders below the resolution of shipboard motion sensors (about
+/// 0.01° = 1.7e-4 rad in roll and pitch, 1e-4 m/s² for servo accelerometers). Such a channel
+/// (roll in exact head seas, a disconnected sensor) holds only round-off, and because every
+/// channel weighs the same in the fit, its relative misfit would decide the estimate alone.
+pub const NO_POWER_STD: f64 = 1e-6;
+
+impl MeasuredChannel {
+    /// The channel's standard deviation: the square root of its summed band powers.
+    pub fn std(&self) -> f64 {
+        self.power.iter().sum::<f64>().max(0.0).sqrt()
+    }
+
+    /// Whether the channel carries power above [`NO_POWER_STD`].
+    pub fn has_power(&self) -> bool {
+        self.std() >= NO_POWER_STD
+    }
+}
+
 /// Frequency bins k·Δf, k = 0…n−1, of width Δf [Hz] (those of a Welch estimate).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bins {
@@ -163,6 +182,18 @@ pub fn estimate_sea(
                     .into(),
         });
     }
+    // Channels without power are left out (see NO_POWER_STD); callers report which.
+    let measured: Vec<MeasuredChannel> = measured.iter().filter(|m| m.has_power()).cloned().collect();
+    if measured.is_empty() {
+        return Err(Error::Missing {
+            field: "response channels with power".into(),
+            hint: format!(
+                "every response channel has a standard deviation below {NO_POWER_STD:e} (SI units): \
+                 the record holds no motion to estimate the sea from"
+            ),
+        });
+    }
+    let measured = measured.as_slice();
     let nbins = measured.iter().map(|m| m.power.len()).max().unwrap_or(0);
     let responses: Vec<ResponseId> = measured.iter().map(|m| m.response).collect();
     let eval = |tp: f64, beta: f64| -> Result<(f64, f64)> {
