@@ -170,7 +170,10 @@ pub struct SeaArgs {
 
 /// Parses the arguments, runs the subcommand and prints its output.
 pub fn run() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => return usage_error(e),
+    };
     let result = match &cli.command {
         Command::Ship(a) => commands::ship::run(a),
         Command::Spectrum(a) => commands::spectrum::run(a),
@@ -202,8 +205,38 @@ pub fn run() -> ExitCode {
         }
         Err(e) => {
             eprintln!("error: {e:#}");
-            ExitCode::from(1)
+            ExitCode::from(exit_code(&e))
         }
+    }
+}
+
+/// The exit code of a failed command, from the library error's kind where there is one: 1 for
+/// bad input (out of range, missing, unknown, unparsable file) and for a numerical failure on
+/// valid input; I/O errors (a missing file) are bad input too.
+pub fn exit_code(e: &anyhow::Error) -> u8 {
+    match e.chain().find_map(|c| c.downcast_ref::<searisk::Error>()) {
+        Some(l) => match l.kind() {
+            searisk::error::ErrorKind::Input | searisk::error::ErrorKind::Parse => 1,
+            searisk::error::ErrorKind::Numerical => 1,
+            _ => 1,
+        },
+        None => 1,
+    }
+}
+
+/// Prints a clap error and exits with its code (2 for usage errors, 0 for --help), except for an
+/// argument value that reads but is out of range, which is bad input (1) as in a file.
+fn usage_error(e: clap::Error) -> ExitCode {
+    use std::error::Error as _;
+    let range = e.kind() == clap::error::ErrorKind::ValueValidation
+        && e.source()
+            .and_then(|s| s.downcast_ref::<crate::inputs::ArgError>())
+            .is_some_and(|a| matches!(a, crate::inputs::ArgError::Range(_)));
+    let _ = e.print();
+    if range {
+        ExitCode::from(1)
+    } else {
+        ExitCode::from(e.exit_code().clamp(0, 255) as u8)
     }
 }
 /// Record preparation shared by the record commands.

@@ -70,7 +70,9 @@ pub fn speeds(ship: &Ship, kn: &[f64]) -> Result<Vec<f64>> {
 
 /// Headings [deg] from 0 (following seas) to 180 (head seas) every `step` degrees.
 pub fn heading_grid(step: f64) -> Result<Vec<f64>> {
-    let step = searisk::error::require_in("--heading-step-deg", step, 0.0, 180.0, true, "deg")?;
+    // At least 0.1°: 1801 headings, finer than any polar diagram needs, and a bound on the grid
+    // before it is allocated (1e-12 asked for 1.8e14 headings).
+    let step = searisk::error::require_in("--heading-step-deg", step, 0.1, 180.0, false, "deg")?;
     let n = (180.0 / step + 1e-9).floor() as usize;
     Ok((0..=n).map(|i| i as f64 * step).collect())
 }
@@ -92,12 +94,33 @@ pub fn criteria_set(name_or_file: &str, lpp: f64) -> Result<CriteriaSet> {
 }
 
 /// The numbers of a colon-separated argument such as `0.05:4.0`.
-pub(crate) fn colon_numbers(s: &str) -> std::result::Result<Vec<f64>, String> {
+pub(crate) fn colon_numbers(s: &str) -> std::result::Result<Vec<f64>, ArgError> {
     s.split(':')
         .map(|p| p.trim().parse::<f64>())
         .collect::<std::result::Result<_, _>>()
-        .map_err(|e| format!("`{s}`: {e}"))
+        .map_err(|e| ArgError::Syntax(format!("`{s}`: {e}")))
 }
+
+/// Why an argument value was refused: it does not read as the form asked for (a usage error,
+/// exit code 2), or it reads but is out of its range (bad input, exit code 1, as the same
+/// mistake in an input file).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ArgError {
+    /// The text does not have the form (`a:4` for `A:B`).
+    Syntax(String),
+    /// The numbers are out of range (`1:0.5` for `A:B`).
+    Range(String),
+}
+
+impl std::fmt::Display for ArgError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ArgError::Syntax(m) | ArgError::Range(m) => f.write_str(m),
+        }
+    }
+}
+
+impl std::error::Error for ArgError {}
 
 /// `A:B:STEP` frequency grid [rad/s].
 #[derive(Debug, Clone, PartialEq)]
@@ -111,19 +134,25 @@ pub struct OmegaSteps {
 }
 
 impl FromStr for OmegaSteps {
-    type Err = String;
-    fn from_str(s: &str) -> std::result::Result<Self, String> {
+    type Err = ArgError;
+    fn from_str(s: &str) -> std::result::Result<Self, ArgError> {
         let v = colon_numbers(s)?;
         let [lo, hi, step] = v[..] else {
-            return Err(format!("`{s}`: expected A:B:STEP in rad/s"));
+            return Err(ArgError::Syntax(format!(
+                "`{s}`: expected A:B:STEP in rad/s"
+            )));
         };
         if !(lo >= 0.0 && hi > lo && step > 0.0 && hi <= 20.0)
             || !(lo.is_finite() && hi.is_finite() && step.is_finite())
         {
-            return Err(format!("`{s}`: need 0 ≤ A < B ≤ 20 rad/s and STEP > 0"));
+            return Err(ArgError::Range(format!(
+                "`{s}`: need 0 ≤ A < B ≤ 20 rad/s and STEP > 0"
+            )));
         }
         if (hi - lo) / step > 100_000.0 {
-            return Err(format!("`{s}`: more than 100000 frequencies"));
+            return Err(ArgError::Range(format!(
+                "`{s}`: more than 100000 frequencies"
+            )));
         }
         Ok(OmegaSteps { lo, hi, step })
     }
@@ -147,13 +176,14 @@ pub struct OmegaRange {
 }
 
 impl FromStr for OmegaRange {
-    type Err = String;
-    fn from_str(s: &str) -> std::result::Result<Self, String> {
+    type Err = ArgError;
+    fn from_str(s: &str) -> std::result::Result<Self, ArgError> {
         let v = colon_numbers(s)?;
         let [lo, hi] = v[..] else {
-            return Err(format!("`{s}`: expected A:B in rad/s"));
+            return Err(ArgError::Syntax(format!("`{s}`: expected A:B in rad/s")));
         };
-        searisk::waves::spectrum::check_omega_range(lo, hi).map_err(|e| e.to_string())?;
+        searisk::waves::spectrum::check_omega_range(lo, hi)
+            .map_err(|e| ArgError::Range(e.to_string()))?;
         Ok(OmegaRange { lo, hi })
     }
 }
@@ -194,15 +224,20 @@ pub fn spreading(n: Option<i64>) -> Result<Option<Spreading>> {
     n.map(Spreading::cos_n).transpose().context("--spreading-n")
 }
 
-/// Point indices for the names given (all points when none).
+/// Point indices for the names given (all points when none), matched ignoring case, each point
+/// once in the order first named (`--point FP --point fp` is one point).
 pub fn point_indices(ship: &Ship, names: &[String]) -> Result<Vec<usize>> {
     if names.is_empty() {
         return Ok((0..ship.points.len()).collect());
     }
-    names
-        .iter()
-        .map(|n| ship.point_index(n).context("--point"))
-        .collect()
+    let mut out = Vec::with_capacity(names.len());
+    for n in names {
+        let i = ship.point_index(n).context("--point")?;
+        if !out.contains(&i) {
+            out.push(i);
+        }
+    }
+    Ok(out)
 }
 
 /// Checks a heading [deg] (0–360) and returns radians.
@@ -257,18 +292,20 @@ pub struct Linspace {
 }
 
 impl FromStr for Linspace {
-    type Err = String;
-    fn from_str(s: &str) -> std::result::Result<Self, String> {
+    type Err = ArgError;
+    fn from_str(s: &str) -> std::result::Result<Self, ArgError> {
         let v = crate::inputs::colon_numbers(s)?;
         let [lo, hi, n] = v[..] else {
-            return Err(format!("`{s}`: expected A:B:N"));
+            return Err(ArgError::Syntax(format!("`{s}`: expected A:B:N")));
         };
         if !(lo.is_finite() && hi.is_finite())
             || hi <= lo
             || n.fract() != 0.0
             || !(2.0..=400.0).contains(&n)
         {
-            return Err(format!("`{s}`: need finite A < B and 2 ≤ N ≤ 400"));
+            return Err(ArgError::Range(format!(
+                "`{s}`: need finite A < B and 2 ≤ N ≤ 400"
+            )));
         }
         Ok(Linspace {
             lo,

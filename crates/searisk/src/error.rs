@@ -28,6 +28,20 @@ pub enum Error {
     /// A ship file (or other TOML input) could not be parsed; the message has line and column.
     #[error("{0}")]
     Parse(String),
+    /// A non-numeric input has a value outside its allowed set (a name, a unit, a key).
+    #[error("{field} = `{value}` is not allowed: {allowed}")]
+    Invalid {
+        /// The input's name.
+        field: String,
+        /// The offending value, escaped.
+        value: String,
+        /// What is allowed.
+        allowed: String,
+    },
+    /// A computation failed on valid input (an integrator that did not converge, a response
+    /// with variance but no period): not the user's input, but no result either.
+    #[error("numerical failure: {0}")]
+    Numerical(String),
     /// A named point was asked for that the ship does not have.
     #[error("unknown point `{name}`: the ship has {available}")]
     UnknownPoint {
@@ -41,7 +55,33 @@ pub enum Error {
 /// Shorthand for results with the library's [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
 
+/// What an [`Error`] is about, for callers that act on the kind (the CLI's exit code).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum ErrorKind {
+    /// Bad input: out of range, missing, invalid, inconsistent or unknown.
+    Input,
+    /// An input file that could not be parsed.
+    Parse,
+    /// A numerical failure on valid input.
+    Numerical,
+}
+
 impl Error {
+    /// The kind of the error.
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            Error::Parse(_) => ErrorKind::Parse,
+            Error::Numerical(_) => ErrorKind::Numerical,
+            Error::OutOfRange { .. }
+            | Error::Missing { .. }
+            | Error::Inconsistent(_)
+            | Error::Invalid { .. }
+            | Error::UnknownPoint { .. } => ErrorKind::Input,
+        }
+    }
+
     /// An [`Error::OutOfRange`] for `field` with the value and the allowed range.
     pub fn out_of_range(field: impl Into<String>, value: f64, allowed: impl Into<String>) -> Self {
         Error::OutOfRange {

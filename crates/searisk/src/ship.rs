@@ -514,7 +514,7 @@ impl Ship {
     pub fn point_index(&self, name: &str) -> Result<usize> {
         self.points
             .iter()
-            .position(|p| p.name == name)
+            .position(|p| p.name == name || p.name.to_lowercase() == name.to_lowercase())
             .ok_or_else(|| Error::UnknownPoint {
                 name: name.to_string(),
                 available: if self.points.is_empty() {

@@ -117,7 +117,7 @@ pub fn run(a: &SimulateArgs) -> Result<String> {
     let mut text = format!(
         "# searisk {} synthetic record: {}; {} kn, heading {} deg; {}; seed {}\n",
         env!("CARGO_PKG_VERSION"),
-        ship.name,
+        crate::io::table::escape_control(&ship.name),
         a.speed_kn,
         a.heading_deg,
         sea.spectrum.describe(),

@@ -23,10 +23,13 @@ pub const RECORD_FILE_LIMIT: u64 = 1 << 30;
 
 /// Reads the text file `path` (named `what` in errors) of at most `limit` bytes.
 pub fn read_text(path: &Path, what: &str, limit: u64) -> Result<String> {
-    let f = std::fs::File::open(path)
-        .with_context(|| format!("reading {what} {}", path.display()))?;
+    let f =
+        std::fs::File::open(path).with_context(|| format!("reading {what} {}", path.display()))?;
     if f.metadata().is_ok_and(|m| m.is_dir()) {
-        bail!("reading {what} {}: it is a folder, not a file", path.display());
+        bail!(
+            "reading {what} {}: it is a folder, not a file",
+            path.display()
+        );
     }
     let mut text = String::new();
     f.take(limit + 1)

@@ -34,6 +34,23 @@ pub fn header(extra: &[String]) -> Vec<String> {
     h
 }
 
+/// `s` with its control characters escaped (a newline as `\n`), so that a name read from an
+/// input file (a ship called "A\nB") cannot break a `#` header line.
+pub fn escape_control(s: &str) -> String {
+    if !s.chars().any(char::is_control) {
+        return s.to_string();
+    }
+    s.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_debug().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
+
 /// A cell: text, a number, or empty.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Cell {
@@ -138,7 +155,7 @@ impl Table {
         let mut out = String::new();
         for h in &self.header {
             out.push_str("# ");
-            out.push_str(h);
+            out.push_str(&escape_control(h));
             out.push('\n');
         }
         let mut w = csv::Writer::from_writer(vec![]);
@@ -187,7 +204,7 @@ impl Table {
         let mut out = String::new();
         for h in &self.header {
             out.push_str("# ");
-            out.push_str(h);
+            out.push_str(&escape_control(h));
             out.push('\n');
         }
         let line = |items: &[String]| -> String {

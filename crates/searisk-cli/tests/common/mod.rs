@@ -1,3 +1,47 @@
-//! Fixtures shared by the integration tests and the validation example.
+//! Fixtures shared by the integration tests and the validation example: running the built
+//! binary, the example files of the repository, and the PDStrip reference data.
+#![allow(dead_code)] // each test crate uses a part of the fixtures
 
 pub mod pdstrip;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// Runs the `searisk` binary with `args`.
+pub fn searisk(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_searisk"))
+        .args(args)
+        .output()
+        .expect("run searisk")
+}
+
+/// Standard output as text.
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// Standard error as text.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// The repository root.
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// A path in the repository, as a string argument.
+pub fn repo(rel: &str) -> String {
+    root().join(rel).to_string_lossy().into_owned()
+}
+
+/// Asserts that a run failed as bad input: exit code 1, no panic, and a message on standard
+/// error that contains every one of `words`.
+pub fn assert_bad_input(o: &Output, words: &[&str]) {
+    let e = stderr(o);
+    assert_eq!(o.status.code(), Some(1), "exit code; stderr: {e}");
+    assert!(!e.contains("panicked"), "panic: {e}");
+    for w in words {
+        assert!(e.contains(w), "`{w}` not in: {e}");
+    }
+}

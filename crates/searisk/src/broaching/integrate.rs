@@ -110,13 +110,11 @@ pub fn integrate<const N: usize, D: Dynamics<N>>(
         }
         None => ivp.solve(),
     }
-    .map_err(|e| Error::Inconsistent(format!("time integration failed: {e:?}")))?;
+    .map_err(|e| Error::Numerical(format!("time integration failed: {e:?}")))?;
     let stopped = matches!(sol.status, Status::Interrupted);
     let (t, y): (Vec<f64>, Vec<[f64; N]>) = sol.iter().map(|(t, y)| (*t, *y)).unzip();
     if let Some(bad) = y.iter().flatten().find(|v| !v.is_finite()) {
-        return Err(Error::Inconsistent(format!(
-            "the simulation diverged ({bad})"
-        )));
+        return Err(Error::Numerical(format!("the simulation diverged ({bad})")));
     }
     Ok(Trajectory { t, y, stopped })
 }

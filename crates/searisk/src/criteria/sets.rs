@@ -112,25 +112,33 @@ pub struct DisplayUnit {
     pub name: &'static str,
     /// SI value = written value × factor.
     pub factor: f64,
+    /// The SI unit it converts to (`g` → `m/s2`, `deg` → `rad`, `percent` → `1`): a limit's
+    /// unit must convert to the SI unit of its measure.
+    pub si: &'static str,
 }
 
 impl DisplayUnit {
     /// Parses a unit name.
     pub fn from_name(s: &str) -> Option<Self> {
-        let (name, factor) = match s {
-            "g" => ("g", GRAVITY),
-            "m/s2" => ("m/s2", 1.0),
-            "deg" => ("deg", std::f64::consts::PI / 180.0),
-            "rad" => ("rad", 1.0),
-            "m" => ("m", 1.0),
-            "m/s" => ("m/s", 1.0),
-            "N.m" => ("N.m", 1.0),
-            "1" => ("1", 1.0),
-            "percent" => ("percent", 0.01),
-            "per_minute" => ("per_minute", 1.0),
+        let deg = std::f64::consts::PI / 180.0;
+        let (name, factor, si) = match s {
+            "g" => ("g", GRAVITY, "m/s2"),
+            "m/s2" => ("m/s2", 1.0, "m/s2"),
+            "deg" => ("deg", deg, "rad"),
+            "rad" => ("rad", 1.0, "rad"),
+            "deg/s" => ("deg/s", deg, "rad/s"),
+            "rad/s" => ("rad/s", 1.0, "rad/s"),
+            "deg/s2" => ("deg/s2", deg, "rad/s2"),
+            "rad/s2" => ("rad/s2", 1.0, "rad/s2"),
+            "m" => ("m", 1.0, "m"),
+            "m/s" => ("m/s", 1.0, "m/s"),
+            "N.m" => ("N.m", 1.0, "N.m"),
+            "1" => ("1", 1.0, "1"),
+            "percent" => ("percent", 0.01, "1"),
+            "per_minute" => ("per_minute", 1.0, "per_minute"),
             _ => return None,
         };
-        Some(DisplayUnit { name, factor })
+        Some(DisplayUnit { name, factor, si })
     }
 }
 
@@ -437,10 +445,33 @@ fn criterion_from_spec(i: usize, c: &CriterionSpec) -> Result<Criterion> {
     let unit_name = c.unit.as_deref().unwrap_or(default_unit);
     let unit = DisplayUnit::from_name(unit_name).ok_or_else(|| {
         Error::Parse(format!(
-            "{}: unknown unit `{unit_name}`; use g, m/s2, deg, rad, m, m/s, N.m, 1, percent or per_minute",
+            "{}: unknown unit `{unit_name}`; use g, m/s2, deg, rad, deg/s, rad/s, deg/s2, rad/s2, m, \
+             m/s, N.m, 1, percent or per_minute",
             f("unit")
         ))
     })?;
+    if unit.si != default_unit {
+        return Err(Error::Invalid {
+            field: f("unit"),
+            value: unit_name.to_string(),
+            allowed: format!(
+                "a unit of {} for the {} of {} (SI {default_unit})",
+                match default_unit {
+                    "m/s2" => "acceleration: g or m/s2",
+                    "rad" => "angle: deg or rad",
+                    "rad/s" => "angular velocity: deg/s or rad/s",
+                    "rad/s2" => "angular acceleration: deg/s2 or rad/s2",
+                    "1" => "a fraction: 1 or percent",
+                    "m" => "length: m",
+                    "m/s" => "velocity: m/s",
+                    "N.m" => "moment: N.m",
+                    _ => "rate: per_minute",
+                },
+                measure.statistic(),
+                c.quantity
+            ),
+        });
+    }
     let limit = require_positive(&f("limit"), c.limit, unit.name)? * unit.factor;
     if measure.is_probability() && limit > 1.0 {
         return Err(Error::out_of_range(

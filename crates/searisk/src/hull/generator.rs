@@ -145,7 +145,7 @@ fn bisect(
 ) -> Result<f64> {
     let (flo, fhi) = (f(lo)? - target, f(hi)? - target);
     if flo * fhi > 0.0 {
-        return Err(Error::Inconsistent("unreachable".into()));
+        return Err(Error::Numerical("unreachable".into()));
     }
     let increasing = fhi > flo;
     for _ in 0..80 {

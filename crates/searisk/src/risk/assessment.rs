@@ -71,6 +71,17 @@ pub struct RiskReport {
     pub costs: CostBreakdown,
 }
 
+/// The kinds of event the long-term sums produce; `[consequences]` keys must start with one.
+pub const EVENT_KINDS: [&str; 7] = [
+    "criterion",
+    "slamming",
+    "green_water",
+    "vbm_exceedance",
+    "surf_riding",
+    "broaching",
+    "capsize",
+];
+
 /// The kind of an event name: the part before `:` or `@`.
 pub fn kind(name: &str) -> &str {
     name.split([':', '@']).next().unwrap_or(name)

@@ -221,10 +221,12 @@ impl Profile {
                 step: knots_to_ms(require_in(
                     "profile.speed_step_kn",
                     p.speed_step_kn.unwrap_or(5.0),
-                    0.0,
+                    // At least 0.1 kn: the speed search takes at most a thousand steps (a step
+                    // of 1e-12 kn would never end).
+                    0.1,
                     50.0,
-                    true,
-                    "kn (0 to 50)",
+                    false,
+                    "kn (0.1 to 50)",
                 )?),
                 min_speed: knots_to_ms(require_in(
                     "profile.min_speed_kn",
@@ -345,6 +347,17 @@ impl Profile {
             "h (at most 8760)",
         )?;
         for (name, c) in &f.consequences {
+            let kind = super::assessment::kind(name);
+            if !super::assessment::EVENT_KINDS.contains(&kind) {
+                return Err(Error::Invalid {
+                    field: format!("consequences.{name}"),
+                    value: name.escape_debug().to_string(),
+                    allowed: format!(
+                        "an event kind ({}) or an event name that starts with one (`slamming@FP`)",
+                        super::assessment::EVENT_KINDS.join(", ")
+                    ),
+                });
+            }
             if let Some(v) = c.cost {
                 require_in(
                     &format!("consequences.{name}.cost"),

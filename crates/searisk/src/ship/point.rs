@@ -44,6 +44,9 @@ pub struct Point {
     pub passenger: bool,
 }
 
+/// The most `[[point]]` entries a ship file may have.
+pub const MAX_POINTS: usize = 10_000;
+
 /// Validates the `[[point]]` entries against the main dimensions [m].
 pub(super) fn validate_points(
     specs: &[PointSpec],
@@ -51,7 +54,15 @@ pub(super) fn validate_points(
     breadth: f64,
     draught: f64,
 ) -> Result<Vec<Point>> {
+    if specs.len() > MAX_POINTS {
+        return Err(Error::out_of_range(
+            "point",
+            specs.len() as f64,
+            format!("at most {MAX_POINTS} points"),
+        ));
+    }
     let mut points: Vec<Point> = Vec::with_capacity(specs.len());
+    let mut seen = std::collections::HashSet::with_capacity(specs.len());
     for (i, p) in specs.iter().enumerate() {
         let f = |key: &str| format!("point[{i}].{key}");
         if p.name.trim().is_empty() {
@@ -60,9 +71,18 @@ pub(super) fn validate_points(
                 hint: "give each point a non-empty name".into(),
             });
         }
-        if points.iter().any(|q| q.name == p.name) {
+        if p.name.chars().any(char::is_control) {
+            return Err(Error::Invalid {
+                field: f("name"),
+                value: p.name.escape_debug().to_string(),
+                allowed: "a name without control characters (newlines, tabs)".into(),
+            });
+        }
+        // Names are matched case-insensitively (`--point fp`), so they must differ in more
+        // than case.
+        if !seen.insert(p.name.to_lowercase()) {
             return Err(Error::Inconsistent(format!(
-                "point name `{}` is used twice",
+                "point name `{}` is used twice (names are compared ignoring case)",
                 p.name
             )));
         }

@@ -183,7 +183,8 @@ pub fn estimate_sea(
         });
     }
     // Channels without power are left out (see NO_POWER_STD); callers report which.
-    let measured: Vec<MeasuredChannel> = measured.iter().filter(|m| m.has_power()).cloned().collect();
+    let measured: Vec<MeasuredChannel> =
+        measured.iter().filter(|m| m.has_power()).cloned().collect();
     if measured.is_empty() {
         return Err(Error::Missing {
             field: "response channels with power".into(),

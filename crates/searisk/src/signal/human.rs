@@ -35,7 +35,7 @@ pub fn weight_frequency_domain(x: &[f64], fs: f64, w: Weighting) -> Result<Vec<f
     let mut buf: Vec<f64> = x.iter().map(|v| v - mean).collect();
     let mut spec = fwd.make_output_vec();
     fwd.process(&mut buf, &mut spec)
-        .map_err(|e| Error::Inconsistent(format!("FFT: {e}")))?;
+        .map_err(|e| Error::Numerical(format!("FFT: {e}")))?;
     for (k, z) in spec.iter_mut().enumerate() {
         *z *= w.response(k as f64 * fs / n as f64);
     }
@@ -47,7 +47,7 @@ pub fn weight_frequency_domain(x: &[f64], fs: f64, w: Weighting) -> Result<Vec<f
     }
     let mut out = inv.make_output_vec();
     inv.process(&mut spec, &mut out)
-        .map_err(|e| Error::Inconsistent(format!("inverse FFT: {e}")))?;
+        .map_err(|e| Error::Numerical(format!("inverse FFT: {e}")))?;
     Ok(out.iter().map(|v| v / n as f64).collect())
 }
 

@@ -133,7 +133,7 @@ pub fn csd(x: &[f64], y: &[f64], fs: f64, opt: &WelchOptions) -> Result<Spectral
         };
         load(x, &mut bx);
         fft.process(&mut bx, &mut fx)
-            .map_err(|e| Error::Inconsistent(format!("FFT: {e}")))?;
+            .map_err(|e| Error::Numerical(format!("FFT: {e}")))?;
         if same {
             for (a, v) in acc.iter_mut().zip(&fx) {
                 *a += v.norm_sqr();
@@ -141,7 +141,7 @@ pub fn csd(x: &[f64], y: &[f64], fs: f64, opt: &WelchOptions) -> Result<Spectral
         } else {
             load(y, &mut by);
             fft.process(&mut by, &mut fy)
-                .map_err(|e| Error::Inconsistent(format!("FFT: {e}")))?;
+                .map_err(|e| Error::Numerical(format!("FFT: {e}")))?;
             for ((a, u), v) in acc.iter_mut().zip(&fx).zip(&fy) {
                 *a += u.conj() * v;
             }

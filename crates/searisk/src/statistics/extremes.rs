@@ -12,7 +12,7 @@ pub fn most_probable_largest(std: f64, tz: Option<f64>, exposure: f64) -> Result
         return Ok(0.0);
     }
     let tz = tz.ok_or_else(|| {
-        Error::Inconsistent("a response with variance but no zero-crossing period".into())
+        Error::Numerical("a response with variance but no zero-crossing period".into())
     })?;
     let n = exposure / tz;
     if n.is_nan() || n <= 1.0 {

@@ -115,12 +115,21 @@ impl StudyFile {
                 "deg (0 to 360)",
             )?;
         }
+        if f.len() > MAX_VARIANTS {
+            return Err(Error::out_of_range(
+                "[grid]: number of variants",
+                f.grid.values().map(|v| v.len() as f64).product::<f64>(),
+                format!("at most {MAX_VARIANTS} (the product of the grid's list lengths)"),
+            ));
+        }
         Ok(f)
     }
 
-    /// Number of variants.
+    /// Number of variants (saturating: a grid too large to count reads as `usize::MAX`).
     pub fn len(&self) -> usize {
-        self.grid.values().map(Vec::len).product()
+        self.grid
+            .values()
+            .fold(1usize, |n, v| n.saturating_mul(v.len()))
     }
 
     /// Whether the grid is empty (never, once parsed).
@@ -138,10 +147,26 @@ pub struct SweepVariant {
     pub ship: Ship,
 }
 
+/// The most variants a sweep may hold: 100 000 (the 1000-variant example takes about 13 s on
+/// two cores, so this bound is about half an hour of work).
+pub const MAX_VARIANTS: usize = 100_000;
+
 /// The variants of a grid on a base ship file; an invalid variant is an error naming it.
 pub fn variants(base: &ShipFile, grid: &BTreeMap<String, Vec<f64>>) -> Result<Vec<SweepVariant>> {
     let keys: Vec<&String> = grid.keys().collect();
-    let n: usize = grid.values().map(Vec::len).product();
+    // The count in checked arithmetic, bounded before anything is allocated (10¹⁴ variants
+    // once asked for an allocation that aborted the process).
+    let n = grid
+        .values()
+        .try_fold(1usize, |n, v| n.checked_mul(v.len()))
+        .filter(|&n| n <= MAX_VARIANTS)
+        .ok_or_else(|| {
+            Error::out_of_range(
+                "study grid: number of variants",
+                grid.values().map(|v| v.len() as f64).product::<f64>(),
+                format!("at most {MAX_VARIANTS} (the product of the grid's list lengths)"),
+            )
+        })?;
     let mut out = Vec::with_capacity(n);
     for k in 0..n {
         let mut rest = k;
