@@ -1,6 +1,6 @@
-//! Benchmarks of the dynamic-stability models (issue 4, "Speed"), all on the built-in
-//! SuperSeaCat 3 with its generated V hull, estimated surge model and estimated manoeuvring
-//! coefficients:
+//! Benchmarks of the dynamic-stability models (docs/dynamic-stability.md, "Speed"), all on the
+//! built-in SuperSeaCat 3 with its generated V hull, estimated surge model and estimated
+//! manoeuvring coefficients:
 //!
 //! - `surf_riding_map_40x40`: the χ = 0 surge-only map, 40 steepnesses × 40 Froude numbers at
 //!   λ/L = 1.5 (2500 s runs), in parallel;
@@ -9,7 +9,7 @@
 //!   broaches (H/λ 0.05, Fn 0.40), the wave prepared beforehand;
 //! - `prepare_wave`: the per-wave set-up (GZ tables over 31 heels × 24 phases);
 //! - `broach_map_40x40`: the 4-DOF map, 40 steepnesses (0.01–0.14) × 40 Froude numbers
-//!   (0.1–0.6) at λ/L = 1.5 and 20°, preparation included, in parallel (the issue's target: under
+//!   (0.1–0.6) at λ/L = 1.5 and 20°, preparation included, in parallel (target: under
 //!   10 s on the 2 cores here).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};

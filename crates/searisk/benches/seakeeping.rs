@@ -3,10 +3,10 @@
 //! The baseline `assess_grid_direct` sums the spreading directions per heading without sharing
 //! them across headings, so the two can be quoted as a ratio from the same run.
 //!
-//! Operability (issue 3): the full polar (4 speeds × 13 headings, bisection on H_s for the set
-//! and each criterion, cos² seas, NORDFORSK fast-craft set) on the H_s²-scaled path, and one
-//! cell on the general path (fixed steepness: every evaluation recomputes the moments), so the
-//! cost per cell of the two can be compared in the same run.
+//! Operability (target: under 2 s on one core): the full polar (4 speeds × 13 headings,
+//! bisection on H_s for the set and each criterion, cos² seas, NORDFORSK fast-craft set) on the
+//! H_s²-scaled path, and one cell on the general path (fixed steepness: every evaluation
+//! recomputes the moments), so the cost per cell of the two can be compared in the same run.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use num_complex::Complex64;
@@ -103,8 +103,8 @@ fn benches(c: &mut Criterion) {
     });
     group.finish();
 
-    // Record analysis (issue 6): a 20-minute, 20 Hz, 6-channel record, Welch (Hann, 2048) and
-    // zero-crossing statistics per channel, and the W_f weighting of one channel.
+    // Record analysis (docs/records.md): a 20-minute, 20 Hz, 6-channel record, Welch (Hann, 2048)
+    // and zero-crossing statistics per channel, and the W_f weighting of one channel.
     let spectrum = Spectrum::jonswap(2.5, Period::Peak(8.0), 3.3).unwrap();
     let comps =
         searisk::signal::synthesis::random_components(|w| spectrum.density(w), 0.1, 3.0, 1000, 1)

@@ -105,7 +105,7 @@ mod tests {
 
     #[test]
     fn bending_shape_maximum_is_at_lambda_over_l_0_896() {
-        // closed-form.md §10 item 4: max of bracket/(k_eL)² = 0.0520479 at λ/L = 0.8961.
+        // docs/decisions.md#k-cf item 4: max of bracket/(k_eL)² = 0.0520479 at λ/L = 0.8961.
         let (mut best, mut at) = (0.0, 0.0);
         for i in 1..200_000 {
             let u = i as f64 * 5e-5;

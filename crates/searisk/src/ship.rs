@@ -25,7 +25,7 @@
 //! local_draught_m = 1.2          # optional: slamming is counted where it is given
 //! passenger = false              # optional: passenger positions get MSI in `assess`
 //!
-//! [roll]                         # optional (closed-form.md §6)
+//! [roll]                         # optional (docs/decisions.md#roll)
 //! natural_period_s = 9.0         # replaces the A₄₄ fit
 //! damping_fraction = 0.05        # viscous share μ of critical (default 0.05)
 //! quadratic_damping_kn_m_s2 = 0  # B₂ in B₂φ̇|φ̇|, linearised per sea state
@@ -143,7 +143,7 @@ pub enum HullSource {
     Generator(SectionFamily),
 }
 
-/// Which Smith correction factor κ the vertical model uses (closed-form.md §2, Option).
+/// Which Smith correction factor κ the vertical model uses (docs/decisions.md#d-cf-3, option).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum SmithFactor {
@@ -211,7 +211,7 @@ pub struct Ship {
     pub points: Vec<Point>,
 }
 
-/// Largest Froude number the closed-form model accepts (issue: "any speed, 0 to Fn 1.0").
+/// Largest Froude number the closed-form model accepts (docs/decisions.md#d-cf-12).
 pub const MAX_FROUDE: f64 = 1.0;
 
 impl Ship {
@@ -438,7 +438,7 @@ impl Ship {
         })
     }
 
-    /// The closed-form roll model (closed-form.md §6) of this ship with its `[roll]` options.
+    /// The closed-form roll model (docs/decisions.md#roll) of this ship with its `[roll]` options.
     pub fn roll_model(&self) -> RollModel {
         RollModel::new(
             &RollHull {

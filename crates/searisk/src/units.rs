@@ -4,10 +4,10 @@
 //! Input and output files may use `_kn` and `_deg` suffixed keys; they are converted here,
 //! once, at the edge.
 
-/// Standard acceleration of gravity used by default, g = 9.81 m/s² (DESIGN.md).
+/// Standard acceleration of gravity used by default, g = 9.81 m/s² (docs/decisions.md#d-co-1).
 pub const GRAVITY: f64 = 9.81;
 
-/// Default sea-water density, ρ = 1025 kg/m³ (DESIGN.md).
+/// Default sea-water density, ρ = 1025 kg/m³ (docs/decisions.md#d-co-1).
 pub const RHO_SEAWATER: f64 = 1025.0;
 
 /// One international knot in m/s (1852 m per hour).

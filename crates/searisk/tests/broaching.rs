@@ -1,6 +1,7 @@
-//! The time-domain broaching models (broaching.md §3, validation ladder item 6): the χ = 0
-//! reduction to the surf-riding surge equation, symmetry, calm water, events, and the
-//! qualitative broaching range of the published naval-vessel coefficient set.
+//! The time-domain broaching models (docs/decisions.md#d-br-9, validation ladder
+//! docs/decisions.md#k-br item 6): the χ = 0 reduction to the surf-riding surge equation,
+//! symmetry, calm water, events, and the qualitative broaching range of the published
+//! naval-vessel coefficient set.
 
 use searisk::broaching::broach_map::{boundary, broach_map, BroachCase};
 use searisk::broaching::events::{Thresholds, Zone};
@@ -22,7 +23,7 @@ fn vessel(text: &str) -> (Ship, Vessel) {
 
 #[test]
 fn following_seas_reduce_to_the_surge_equation_and_its_melnikov_threshold() {
-    // broaching.md §3.2 (consistency): at χ = 0 with v = p = r = φ = 0 the surge equation is
+    // docs/decisions.md#d-br-9: at χ = 0 with v = p = r = φ = 0 the surge equation is
     // the 1-DOF one, so the 4-DOF zone must be the 1-DOF simulation's on both sides of the
     // threshold, and the threshold Melnikov's.
     let (ship, v) = vessel(SSC3_TOML);
@@ -136,7 +137,7 @@ fn mirrored_headings_give_mirrored_motions() {
 
 #[test]
 fn naval_vessel_broaches_in_steep_quartering_seas_and_not_in_gentle_ones() {
-    // broaching.md §3.7 and §4 item 6 (qualitative): broaching begins around Fn 0.3–0.45 for
+    // docs/decisions.md#k-br item 6 (qualitative): broaching begins around Fn 0.3–0.45 for
     // |χ| 10°–30°, λ/L 1–2 and H/λ near 0.1; in low waves the autopilot keeps the course.
     let (ship, v) = vessel(NAVAL);
     let gentle = [0.2, 0.3, 0.4, 0.45].map(|f| (0.02, f));
@@ -168,8 +169,8 @@ fn naval_vessel_broaches_in_steep_quartering_seas_and_not_in_gentle_ones() {
     assert_eq!(b[0].3, None);
     let fb = b[1].3.unwrap();
     assert!((0.25..=0.45).contains(&fb), "broaching from Fn {fb}");
-    // Broaching sets in at or below the surf-riding threshold of the same wave (broaching.md
-    // §4 item 7).
+    // Broaching sets in at or below the surf-riding threshold of the same wave
+    // (docs/decisions.md#k-br item 7).
     let hull = ship.generated_hull().unwrap().unwrap();
     let lambda = 1.5 * ship.lpp;
     let f = surge_force_amplitude(&hull, ship.rho, ship.g, lambda, 0.1 * lambda).unwrap();

@@ -1,6 +1,6 @@
 //! The Melnikov surf-riding threshold against a numerical threshold from the 1-DOF surge
-//! equation (broaching.md §1.4 item 6): start overtaken (surging), ramp the wave slowly, and
-//! bisect on the propeller rate for capture (`surge_map::classify`).
+//! equation (docs/decisions.md#k-br item 3, #d-br-8): start overtaken (surging), ramp the wave
+//! slowly, and bisect on the propeller rate for capture (`surge_map::classify`).
 
 use searisk::broaching::surf_riding::{melnikov_threshold, SurgeModel, Thrust};
 use searisk::broaching::surge_map::{classify, RunTiming, Zone};

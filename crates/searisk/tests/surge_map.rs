@@ -1,5 +1,6 @@
-//! The simulated surf-riding boundary over Fn against the Melnikov threshold (broaching.md §4
-//! items 3 and 7 at χ = 0), and reproducibility of the parallel map whatever the thread count.
+//! The simulated surf-riding boundary over Fn against the Melnikov threshold
+//! (docs/decisions.md#k-br items 3 and 7 at χ = 0), and reproducibility of the parallel map
+//! whatever the thread count.
 
 use searisk::broaching::surf_riding::{
     melnikov_threshold, surge_force_amplitude, SurgeModel, Thrust,

@@ -1,7 +1,7 @@
 //! Validation of the wave spectra against MHKiT 1.1.2 (test-data/spectra, provenance in
-//! test-data/README.md). Tolerance 0.1 % (issue 2 §2): MHKiT's JONSWAP is the DNV-RP-C205 form
-//! with A_γ = 1 − 0.287 ln γ and its PM the exactly normalised two-parameter form, the same
-//! definitions searisk implements, so only rounding separates them.
+//! test-data/README.md). Tolerance 0.1 % (docs/decisions.md#d-ws-8): MHKiT's JONSWAP is the
+//! DNV-RP-C205 form with A_γ = 1 − 0.287 ln γ and its PM the exactly normalised two-parameter
+//! form, the same definitions searisk implements, so only rounding separates them.
 
 use searisk::waves::spectrum::Period;
 use searisk::waves::Spectrum;

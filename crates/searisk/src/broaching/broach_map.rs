@@ -1,5 +1,5 @@
 //! Maps of the broaching models' zones over wave steepness H/λ, λ/L, nominal Froude number and
-//! commanded heading (broaching.md §3.3), computed in parallel with rayon. Each wave
+//! commanded heading (docs/decisions.md#d-br-15), computed in parallel with rayon. Each wave
 //! (λ/L, H/λ, χ_c) is prepared once (its GZ tables) and shared by its Froude numbers; every case
 //! is computed alone, so the result is the same whatever the thread count.
 

@@ -1,4 +1,4 @@
-//! Calm-water manoeuvring coefficients of the broaching models (broaching.md §3.2, §3.5): the
+//! Calm-water manoeuvring coefficients of the broaching models (docs/decisions.md#d-br-13): the
 //! `[manoeuvring]` table of the ship file, its named hydrodynamic derivatives, and the estimate
 //! from main particulars used when the table gives none.
 //!
@@ -11,7 +11,7 @@
 //!
 //! **Axes:** the project's (x forward, y to port, z up; p, r and φ positive by the right-hand
 //! rule, so φ > 0 is starboard down and r > 0 turns the bow to port). Coefficients published in
-//! the z-down frame convert by the parity rule of broaching.md §3.5. The origin O of the
+//! the z-down frame convert by the parity rule of docs/decisions.md#d-br-13. The origin O of the
 //! coefficients lies on the calm waterline at `origin_x_m` from amidships.
 //!
 //! ```toml
@@ -24,7 +24,7 @@
 //! ```
 //!
 //! Surge added mass and resistance come from `[propulsion]`, so that at χ = 0 the surge
-//! equation is the surf-riding check's (broaching.md §3.2, consistency). When the table gives no
+//! equation is the surf-riding check's (docs/decisions.md#d-br-9). When the table gives no
 //! coefficients, [`estimate`] supplies them (Clarke, Gedling & Hine 1983 for sway and yaw; the
 //! closed-form roll model for roll).
 

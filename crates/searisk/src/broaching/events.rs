@@ -1,5 +1,5 @@
-//! Events of the time-domain broaching models and the zone of a run (broaching.md §3.3): the
-//! thresholds are parameters, the classification is the most severe event found.
+//! Events of the time-domain broaching models and the zone of a run (docs/decisions.md#d-br-15):
+//! the thresholds are parameters, the classification is the most severe event found.
 //!
 //! - **capsize:** |φ| reaches the capsize angle (by default the calm-water angle of vanishing
 //!   stability, at most 90°); the run stops there.

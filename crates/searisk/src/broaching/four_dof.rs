@@ -1,6 +1,6 @@
 //! The time-domain broaching models in a regular following or quartering wave: the
-//! Umeda-type surge–sway–roll–yaw model (broaching.md §3.2) and the report's roll–yaw model
-//! (§4.2.2.2, broaching.md §3.4) as its reduced configuration.
+//! Umeda-type surge–sway–roll–yaw model (docs/decisions.md#d-br-9) and the report's roll–yaw
+//! model (§4.2.2.2, docs/decisions.md#d-br-10) as its reduced configuration.
 //!
 //! States (project axes, origin O on the calm waterline at `[manoeuvring] origin_x_m`):
 //! ξ (O's position in the wave frame from a trough, forward +) [m], u, v [m/s], p, r [rad/s],
@@ -18,16 +18,16 @@
 //! with the rigid body's inertia about O: I_xx = m(k_xx² + z_G²), I_zz = m(k_zz² + x_G²),
 //! I_xz = m x_G z_G (the report's cross-inertia terms; the navalvessel source omits them), and
 //! F = rigid-body terms [m(rv + x_G r² − z_G pr), −mur, m z_G ur, −m x_G ur] (the navalvessel
-//! structure of broaching.md §3.5, the same in z-up axes) + the named hydrodynamic
+//! structure of Blanke & Christensen 1993, the same in z-up axes) + the named hydrodynamic
 //! terms + thrust T_e(u; n) − R(u) in surge + the steering side force Y_s at (x_s, z_s) with
 //! moments (−z_s Y_s, x_s Y_s) + Froude–Krylov wave loads ([`super::wave_forces`]) − mg·GZ(φ)
 //! in waves ([`super::gz_table`]) in roll. Kinematics ξ̇ = u cos χ − v sin χ − c, φ̇ = p, χ̇ = r,
 //! and the autopilot and actuator of [`super::steering`].
 //!
-//! **Decisions (documented where the reference is open):**
+//! **Decisions** (docs/decisions.md#d-br-9 … #d-br-11, #d-hs-4):
 //! - Surge inertia and resistance are the `[propulsion]` model's and the thrust sees the hull
-//!   speed, so at χ = 0 the surge equation is exactly the surf-riding check's (broaching.md
-//!   §3.2, consistency); the wave's orbital velocity acts on the steering inflow only.
+//!   speed, so at χ = 0 the surge equation is exactly the surf-riding check's
+//!   (docs/decisions.md#d-br-9); the wave's orbital velocity acts on the steering inflow only.
 //! - GZ in waves is tabulated for the wave length along the commanded course, λ/|cos χ_c|
 //!   (|cos χ_c| ≥ 0.1), with the hull's own KG; during a ramp it is blended linearly between
 //!   calm water and the full wave.
@@ -313,7 +313,7 @@ pub struct Timing {
 
 impl Default for Timing {
     /// 300 s with a 100 s ramp and a 100 s window, output every 0.25 s. Capture close to the
-    /// surf-riding threshold takes longer (broaching.md §1.4): lengthen both for that.
+    /// surf-riding threshold takes longer (docs/decisions.md#d-br-15): lengthen both for that.
     fn default() -> Self {
         Timing {
             ramp: 100.0,

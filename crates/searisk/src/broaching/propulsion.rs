@@ -1,5 +1,5 @@
 //! The `[propulsion]` table of the ship file: the calm-water surge model of the surf-riding
-//! check (broaching.md §1.2).
+//! check (docs/decisions.md#d-br-3).
 //!
 //! ```toml
 //! [propulsion]
@@ -11,7 +11,7 @@
 //! ```
 //!
 //! For a waterjet, fit the same quadratic to the jet's thrust–speed map at constant impeller
-//! speed (broaching.md §1.2); the threshold algebra is unchanged.
+//! speed (docs/decisions.md#d-br-3); the threshold algebra is unchanged.
 
 use serde::Deserialize;
 

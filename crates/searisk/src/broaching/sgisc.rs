@@ -1,10 +1,11 @@
 //! IMO second-generation intact stability criteria, surf-riding/broaching, Level 2
-//! (broaching.md §1.2): C = Σ_{H_s,T_z} W(H_s, T_z) Σ_i Σ_j w_ij C2_ij ≤ R_SR = 0.005.
+//! (docs/decisions.md#d-br-5): C = Σ_{H_s,T_z} W(H_s, T_z) Σ_i Σ_j w_ij C2_ij ≤ R_SR = 0.005.
 //!
 //! - Local-wave grid: r = λ/L on 1.0…3.0 (Δr = 0.025, 80 cells), s = H/λ on 0.03…0.15
 //!   (Δs = 0.0012, 100 cells). **Decision:** the nodes are the cell mid-points (the Circular's
 //!   choice is [to verify]), so the cells tile the stated ranges exactly.
-//! - C2_ij = 1 when the ship's Froude number exceeds Fn_cr(r_i, s_j) (Melnikov, §1.3).
+//! - C2_ij = 1 when the ship's Froude number exceeds Fn_cr(r_i, s_j) (Melnikov,
+//!   docs/decisions.md#d-br-4).
 //! - w_ij = p(R, τ)·Lτ/(√2 H_s)·Δs Δr from the Longuet-Higgins (1983) joint density of wave
 //!   height and period, p(R, τ) = 𝓛(ν)(2/(√π ν))(R²/τ²) exp{−R²[1 + (1 − 1/τ)²/ν²]},
 //!   𝓛(ν) = 2/(1 + (1 + ν²)^{−½}), with R = √2 H/H_s, τ = √(2πλ/g)/T₀₁, T₀₁ = 1.086 T_z and

@@ -1,5 +1,5 @@
 //! Steering of the broaching models: a waterjet nozzle or a rudder, and the autopilot that
-//! drives it (broaching.md §3.2, §3.4). The `[steering]` table of the ship file:
+//! drives it (docs/decisions.md#d-br-12). The `[steering]` table of the ship file:
 //!
 //! ```toml
 //! [steering]
@@ -24,8 +24,8 @@
 //! - waterjet: side force Y = −T_e sin δ from the effective thrust T_e (thrust vectoring);
 //! - rudder: Y = −½ρA_R (dC_L/dα) u_s|u_s| δ (lift only, no hull–rudder interaction factors).
 //!
-//! The wave's orbital velocity changes u_s (broaching.md §3.2, Hashimoto et al. 2004): on a crest
-//! it runs with the ship and weakens the steering.
+//! The wave's orbital velocity changes u_s (Hashimoto et al. 2004, docs/decisions.md#d-br-12): on
+//! a crest it runs with the ship and weakens the steering.
 
 use serde::Deserialize;
 

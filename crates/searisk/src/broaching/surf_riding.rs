@@ -1,6 +1,7 @@
 //! Surf-riding thresholds: the IMO second-generation intact stability criteria for
-//! surf-riding/broaching (broaching.md §1), Level 1 and the critical Froude number of Level 2
-//! by Melnikov's method (Sakai & Umeda), with the wave surge force from the hull's sections.
+//! surf-riding/broaching (MSC.1/Circ.1627; docs/decisions.md#d-br-1, #d-br-4), Level 1 and the
+//! critical Froude number of Level 2 by Melnikov's method (Sakai & Umeda), with the wave surge
+//! force from the hull's sections.
 //!
 //! Surge in a frame moving with the wave at celerity c (ξ_G from a trough, forward +):
 //! (m + m_x) ξ̈ = T_e(c + ξ̇; n) − R(c + ξ̇) − f sin kξ, with T_e(u; n) = τ₀n² + τ₁un + τ₂u² and
@@ -16,7 +17,7 @@ pub fn level1_vulnerable(length: f64, froude: f64) -> bool {
     !(length > 200.0 || froude <= 0.3)
 }
 
-/// Wave surge force amplitude f [N] for wave length λ and height H [m] (broaching.md §1.2):
+/// Wave surge force amplitude f [N] for wave length λ and height H [m] (docs/decisions.md#d-br-2):
 /// f = ρgk(H/2)√(F_C² + F_S²), F_C = ∫S(x)e^{−kd(x)/2} sin kx dx, F_S = ∫S(x)e^{−kd(x)/2} cos kx dx,
 /// with S the submerged sectional area and d the sectional draught in calm water, x from
 /// amidships (trapezoid rule over the hull's stations).
@@ -152,7 +153,7 @@ pub struct Critical {
     pub froude: f64,
 }
 
-/// Averages of cos^q(y/2) over y ∈ [−π, π], q = 0…5 (broaching.md §1.3).
+/// Averages of cos^q(y/2) over y ∈ [−π, π], q = 0…5 (docs/decisions.md#d-br-4).
 const GAMMA: [f64; 6] = [
     1.0,
     2.0 / std::f64::consts::PI,
@@ -318,7 +319,7 @@ mod tests {
                 assert!(wrong.froude > celerity_fn);
             }
         }
-        // The tabulated H → 0 values of broaching.md §1.4.
+        // The tabulated H → 0 values of docs/decisions.md#k-br item 3.
         for (r, v) in [
             (1.0, 0.399),
             (1.25, 0.446),

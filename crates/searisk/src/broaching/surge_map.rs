@@ -1,13 +1,14 @@
-//! Surf-riding by time-domain simulation of the surge equation in the wave frame (broaching.md
-//! §1.3, §3.3), and maps of the zone over (H/λ, λ/L, nominal Fn) computed in parallel.
+//! Surf-riding by time-domain simulation of the surge equation in the wave frame
+//! (docs/decisions.md#d-br-8), and maps of the zone over (H/λ, λ/L, nominal Fn) computed in
+//! parallel.
 //!
 //! A run starts in the surging (overtaken) state at the nominal calm-water speed, ramps the wave
 //! in over `ramp` seconds (a capture test without a ramp finds spurious early captures,
-//! broaching.md §1.4), then classifies: **surf-riding** when over the last `window` seconds the
-//! ship is never overtaken (ξ_G spans less than λ/2) and the mean relative speed |ξ̇_G| is
-//! below 2 % of the celerity ([`super::events::is_captured`]); otherwise **none**. This is the
-//! χ = 0 reduction of the broaching models; the broaching and capsize zones need the 4-DOF
-//! model.
+//! docs/decisions.md#d-br-8), then classifies: **surf-riding** when over the last `window`
+//! seconds the ship is never overtaken (ξ_G spans less than λ/2) and the mean relative
+//! speed |ξ̇_G| is below 2 % of the celerity ([`super::events::is_captured`]); otherwise
+//! **none**. This is the χ = 0 reduction of the broaching models; the broaching and capsize
+//! zones need the 4-DOF model.
 
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};

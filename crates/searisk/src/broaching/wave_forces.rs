@@ -1,5 +1,6 @@
 //! Froude–Krylov wave forces on the hull in following and quartering seas, for the broaching
-//! models (broaching.md §3.2, slender body, pressure attenuated at half the sectional draught):
+//! models (docs/decisions.md#d-br-11; slender body, pressure attenuated at half the sectional
+//! draught):
 //!
 //! X_W = −ρgka cos χ ∫ S(x) C₁(x) sin k(ξ_G + x cos χ) dx,
 //! Y_W = ρgka sin χ ∫ S(x) C₁(x) sin k(ξ_G + x cos χ) dx,
@@ -10,10 +11,10 @@
 //! with a = H/2, C₁ = e^{−kd(x)/2}, S the submerged sectional area, d the sectional draught, χ
 //! the heading from the wave direction (0 = waves from dead astern) and ξ_G the centre of
 //! gravity's position from a trough in the wave frame. Only the Froude–Krylov part: the
-//! diffraction terms (sectional added mass and damping, [to verify] in broaching.md) are not
-//! included. Signs in project axes (x forward, y to port, z up) with χ positive turning the bow
-//! to port are [to verify against the primary text] as the reference says; the symmetry
-//! properties are tested.
+//! diffraction terms (sectional added mass and damping, [to verify] in Umeda 1999 and Hashimoto
+//! et al. 2004) are not included. Signs in project axes (x forward, y to port, z up) with χ
+//! positive turning the bow to port are [to verify against the primary text]
+//! (docs/decisions.md#d-br-11); the symmetry properties are tested.
 
 use crate::hull::Hull;
 

@@ -1,4 +1,4 @@
-//! Motion-induced interruptions (Graham 1990; criteria.md §4) [to verify throughout].
+//! Motion-induced interruptions (Graham 1990; docs/decisions.md#d-cr-4) [to verify throughout].
 //!
 //! A standing person (half stance width l, centre of gravity at height h) tips when the
 //! specific force along the deck exceeds (l/h)·g. For a zero-mean Gaussian force with moments
@@ -9,7 +9,7 @@
 
 use crate::statistics::Moments;
 
-/// Typical tipping coefficient l/h for lateral tipping (criteria.md §4).
+/// Typical tipping coefficient l/h for lateral tipping (docs/decisions.md#d-cr-4).
 pub const LATERAL_TIPPING_COEFFICIENT: f64 = 0.25;
 /// Typical tipping coefficient l/h for longitudinal tipping.
 pub const LONGITUDINAL_TIPPING_COEFFICIENT: f64 = 0.17;

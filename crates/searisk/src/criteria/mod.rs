@@ -1,4 +1,4 @@
-//! Human-response and operability criteria (criteria.md): ISO 2631 weightings, motion sickness
+//! Human-response and operability criteria (docs/criteria.md): ISO 2631 weightings, motion sickness
 //! incidence, motion-induced interruptions, the NORDFORSK 1987 and STANAG 4154 criteria sets,
 //! user sets, and limiting wave heights for operability.
 

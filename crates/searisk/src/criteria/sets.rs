@@ -1,5 +1,5 @@
 //! Criteria sets: the NORDFORSK 1987 tables, NATO STANAG 4154, and user sets in TOML
-//! (criteria.md §5, §6).
+//! (docs/decisions.md#d-cr-5, #d-cr-6).
 //!
 //! A user set (`--set FILE`):
 //!
@@ -31,7 +31,7 @@ pub enum Measure {
     Rms(Quantity),
     /// Significant amplitude 2σ of a response.
     Significant(Quantity),
-    /// Bottom-slamming probability per relative-motion cycle (closed-form.md §9).
+    /// Bottom-slamming probability per relative-motion cycle (eq. 7.2, docs/decisions.md#d-st-4).
     Slamming,
     /// Deck-wetness probability per relative-motion cycle.
     GreenWater,
@@ -305,7 +305,7 @@ impl CriteriaSet {
                 rms("roll", Quantity::Roll, PointSelection::None, r, deg),
             ]
         };
-        // Linear in L between the end points [to verify, criteria.md §5].
+        // Linear in L between the end points [to verify, docs/decisions.md#d-cr-5].
         let interp = |l0: f64, v0: f64, l1: f64, v1: f64| {
             v0 + (v1 - v0) * ((lpp - l0) / (l1 - l0)).clamp(0.0, 1.0)
         };

@@ -1,17 +1,18 @@
-//! Motion sickness incidence (criteria.md §3), as a fraction 0–1.
+//! Motion sickness incidence (docs/decisions.md#d-cr-2, #d-cr-3), as a fraction 0–1.
 //!
 //! - O'Hanlon & McCauley (1974) in the seakeeping form of Lloyd (1989), for 2 hours:
 //!   MSI = Φ((log₁₀(ā/g) − μ)/0.4), μ = −0.819 + 2.32(log₁₀ ω_e)², ω_e in rad/s.
 //! - McCauley et al. (1976), time-dependent: MSI = Φ(z_a)Φ(z_t),
 //!   z_a = 2.128 log₁₀ a − 9.277 log₁₀ f − 5.809(log₁₀ f)² − 1.851 (a in g, f in Hz),
 //!   z_t = 1.134 z_a + 1.989 log₁₀ t − 2.904 (t in minutes). At 2 h it agrees with the first
-//!   form to within a percentage point. [to verify: coefficients, criteria.md §3.3]
+//!   form to within a percentage point. [to verify: coefficients, docs/decisions.md#d-cr-2]
 //! - ISO 2631-1:1997 Annex D: MSI = K_m·MSDV_z (in per cent), MSDV_z = a_w√t with the
 //!   W_f-weighted RMS a_w, K_m = 1/3 for a mixed adult population. [to verify: K_m]
 //!
 //! **Option stated in output:** the acceleration measure is the mean absolute value
 //! ā = √(2/π)σ_a of a Gaussian process, and the frequency of an irregular motion is its mean
-//! zero-crossing frequency ω_z = √(m₂/m₀) (criteria.md: Lloyd's moment ratio is [to verify]).
+//! zero-crossing frequency ω_z = √(m₂/m₀) (Lloyd's moment ratio is [to verify],
+//! docs/decisions.md#d-cr-2).
 //! The fits were made for 0.083–0.7 Hz; outside that band they are extrapolations.
 
 use crate::statistics::Moments;
@@ -72,12 +73,13 @@ mod tests {
 
     #[test]
     fn check_values_of_criteria_md() {
-        // §3.2: ā = 0.1 g at 1.05 rad/s → 32.5 %; ā = 0.5 m/s² at 1 rad/s → 11.8 %.
+        // docs/criteria.md, Check values: ā = 0.1 g at 1.05 rad/s → 32.5 %; ā = 0.5 m/s² at
+        // 1 rad/s → 11.8 %.
         assert!((msi_ohanlon_mccauley(0.1 * G, 1.05, G) - 0.325).abs() < 0.0005);
         assert!((msi_ohanlon_mccauley(0.5, 1.0, G) - 0.118).abs() < 0.0005);
         // The pitfall: the same case entered in Hz drops to about 0.004 %.
         assert!(msi_ohanlon_mccauley(0.1 * G, 1.05 / (2.0 * std::f64::consts::PI), G) < 1e-4);
-        // §3.3: 0.1 g, 0.167 Hz, 120 min → 32.0 %; t → ∞ → 39.1 %.
+        // McCauley et al. (1976): 0.1 g, 0.167 Hz, 120 min → 32.0 %; t → ∞ → 39.1 %.
         assert!((msi_mccauley(0.1 * G, 0.167, 120.0, G) - 0.320).abs() < 0.0015);
         assert!((msi_mccauley(0.1 * G, 0.167, 1e9, G) - 0.391).abs() < 0.0015);
     }

@@ -1,5 +1,5 @@
 //! ISO 2631-1:1997 frequency weightings (Annex A, realised as in ISO 8041) and W_b of BS 6841,
-//! as complex frequency responses (criteria.md §1).
+//! as complex frequency responses (docs/decisions.md#d-cr-1).
 //!
 //! Each weighting is H_h·H_l·H_t·H_s in p = i2πf: a second-order Butterworth high pass at f₁
 //! and low pass at f₂ (Q = 1/√2), the acceleration–velocity transition (f₃, f₄, Q₄) and the
@@ -57,7 +57,7 @@ impl Weighting {
         })
     }
 
-    /// The weighting's corner frequencies and quality factors (criteria.md §1 table).
+    /// The weighting's corner frequencies and quality factors (docs/decisions.md#d-cr-1 table).
     pub fn corners(&self) -> Constants {
         let c = |f1, f2, f3, f4, q4, step| Constants {
             f1,
@@ -133,7 +133,7 @@ mod tests {
 
     #[test]
     fn magnitudes_match_the_check_values_of_criteria_md() {
-        // criteria.md §1 table, three decimals.
+        // docs/criteria.md, Check values, three decimals.
         let table: [(Weighting, &[(f64, f64)]); 6] = [
             (
                 Weighting::Wk,

@@ -1,5 +1,5 @@
 //! Vertical wave bending moment amidships, eqs. (3.1)–(3.3) (Jensen & Mansour 2002), and the
-//! labelled hogging/sagging **surrogate** of closed-form.md §5.1.
+//! labelled hogging/sagging **surrogate** of docs/decisions.md#d-cf-10.
 //!
 //! (3.1) Φ_M = ρ g B₀ L² κ |1 − kT|/(k_eL)² [1 − cos(k_eL/2) − (k_eL/4) sin(k_eL/2)] F_V F_C
 //! [N·m per m of wave amplitude], with **Decisions**: B₀ (not C_B·B₀), |1 − kT|, κ as in (1.10).
@@ -39,10 +39,10 @@ pub fn midship_moment(
     Complex64::new(m, 0.0)
 }
 
-/// Hogging and sagging factors of the **surrogate** split (closed-form.md §5.1, NOT the JM2002
-/// non-linear correction): the linear amplitude is the mean of hog and sag, and their ratio is
-/// IACS UR S11's M_sag/M_hog = 110(C_B + 0.7)/(190C_B), with C_B clamped to ≥ 0.6 as in (3.2).
-/// Returns (f_hog, f_sag).
+/// Hogging and sagging factors of the **surrogate** split (docs/decisions.md#d-cf-10, NOT the
+/// JM2002 non-linear correction): the linear amplitude is the mean of hog and sag, and their
+/// ratio is IACS UR S11's M_sag/M_hog = 110(C_B + 0.7)/(190C_B), with C_B clamped to ≥ 0.6 as in
+/// (3.2). Returns (f_hog, f_sag).
 pub fn hog_sag_surrogate(cb: f64) -> (f64, f64) {
     let cb = cb.max(0.6);
     let hog = 190.0 * cb;
@@ -58,7 +58,8 @@ mod tests {
 
     #[test]
     fn block_coefficient_factor_matches_the_reference_values() {
-        // closed-form.md §5: F_C(1) = 1, F_C(0.8) = 0.700, F_C(0.7) = 0.625, F_C(≤ 0.6) = 0.600.
+        // docs/decisions.md#d-cf-9: F_C(1) = 1, F_C(0.8) = 0.700, F_C(0.7) = 0.625,
+        // F_C(≤ 0.6) = 0.600.
         for (cb, fc) in [
             (1.0, 1.0),
             (0.8, 0.7),
@@ -74,7 +75,8 @@ mod tests {
 
     #[test]
     fn box_moment_for_lambda_equal_l_is_one_over_two_pi_squared() {
-        // §10 item 3: λ = L, head seas, Fn = 0, C_B = 1, kT → 0 → Φ_M/(ρgB₀L²) = 1/(2π²).
+        // docs/decisions.md#k-cf item 3: λ = L, head seas, Fn = 0, C_B = 1, kT → 0 →
+        // Φ_M/(ρgB₀L²) = 1/(2π²).
         let l = 100.0;
         let k = 2.0 * PI / l;
         let kin = Kinematics::new((k * GRAVITY).sqrt(), 0.0, PI, GRAVITY);
@@ -92,7 +94,8 @@ mod tests {
 
     #[test]
     fn long_wave_series_and_beam_seas() {
-        // §5: Φ_M/(ρgB₀L²) ≈ κ(1 − kT)(k_eL)²/384 for long waves; zero in beam seas.
+        // docs/decisions.md#k-cf item 3: Φ_M/(ρgB₀L²) ≈ κ(1 − kT)(k_eL)²/384 for long waves;
+        // zero in beam seas.
         let l = 88.0;
         let kin = Kinematics::new(0.02, 0.0, PI, GRAVITY);
         let m = midship_moment(&kin, 1.0, 2.6, l, 1.0, 1.0);
@@ -104,7 +107,7 @@ mod tests {
 
     #[test]
     fn surrogate_factors_match_the_table_and_average_to_one() {
-        // closed-form.md §5.1 table.
+        // docs/decisions.md#d-cf-10 table.
         for (cb, h, s) in [
             (0.6, 0.887, 1.113),
             (0.7, 0.927, 1.073),

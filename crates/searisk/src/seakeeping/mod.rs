@@ -1,11 +1,11 @@
 //! Closed-form seakeeping in the vertical plane (report §4.2.1.1–4.2.1.3; Jensen, Mansour &
 //! Olsen 2004; Jensen & Mansour 2002).
 //!
-//! Conventions (DESIGN.md): x forward from amidships, z up, pitch θ positive bow down, heading β
-//! 180° head seas, 0° following seas. A response is Re{a Φ e^{i|ϖ|t}} with the wave elevation at
-//! amidships a cos |ϖ|t; transfer functions are complex amplitudes per metre of wave amplitude.
-//! Vertical responses on the centreline depend on β only through cos β, so they are
-//! port/starboard symmetric; roll (closed-form.md §6) changes sign with sin β.
+//! Conventions (docs/decisions.md#conventions): x forward from amidships, z up, pitch θ positive
+//! bow down, heading β 180° head seas, 0° following seas. A response is Re{a Φ e^{i|ϖ|t}} with
+//! the wave elevation at amidships a cos |ϖ|t; transfer functions are complex amplitudes per
+//! metre of wave amplitude. Vertical responses on the centreline depend on β only through cos β,
+//! so they are port/starboard symmetric; roll (docs/decisions.md#roll) changes sign with sin β.
 
 pub mod bending;
 pub mod encounter;

@@ -1,5 +1,5 @@
 //! Vertical motion, acceleration, relative motion and relative velocity at a point,
-//! eqs. (1.14) and (2.1)–(2.4) in the complex-amplitude form of DESIGN.md.
+//! eqs. (1.14) and (2.1)–(2.4) in the complex-amplitude form of docs/decisions.md#d-cf-7.
 //!
 //! - Vertical motion U = W − xΘ (x forward, θ bow down); |U| = √(Φ_w² + x²Φ_θ²) (1.14) because W
 //!   and Θ are in quadrature.
@@ -65,7 +65,7 @@ mod tests {
 
     #[test]
     fn vertical_motion_is_the_root_sum_square_of_eq_1_14() {
-        // §10 item 8.
+        // docs/decisions.md#k-cf item 8.
         let h = hull(SmithFactor::Effective);
         for (v, b) in [(0.0, 180.0), (20.0, 150.0), (20.0, 30.0), (20.0, 0.0)] {
             for i in 0..80 {
@@ -84,10 +84,10 @@ mod tests {
 
     #[test]
     fn relative_motion_vanishes_in_long_waves() {
-        // §10 item 7 and closed-form.md §4: head and following seas give Φ_r/k → 0.
+        // docs/decisions.md#k-cf item 7: head and following seas give Φ_r/k → 0.
         let h = hull(SmithFactor::Effective);
-        // With forward speed the remainder is of order k^{3/2} (closed-form.md §4): Φ_r/k ∝ ω, so
-        // it halves when ω halves, and it is small at ω = 1e-4.
+        // With forward speed the remainder is of order k^{3/2} (docs/decisions.md#k-cf item 7):
+        // Φ_r/k ∝ ω, so it halves when ω halves, and it is small at ω = 1e-4.
         for b in [180.0, 0.0] {
             let ratio = |w: f64| {
                 let kin = Kinematics::new(w, 15.0, f64::to_radians(b), GRAVITY);
@@ -138,8 +138,9 @@ mod tests {
 
     #[test]
     fn zero_lag_form_equals_eq_2_2_in_head_seas() {
-        // §10 item 9: replacing H by η, Φ_r⁽⁰⁾ = √((Φ_w − cos φ)² + (xΦ_θ − sin φ)²) with
-        // φ = ξ + k_e x, cos ξ = (1 − kT)/f, sin ξ = −√(1 − cos²ξ) (eq. 2.4).
+        // docs/decisions.md#k-cf item 9: replacing H by η,
+        // Φ_r⁽⁰⁾ = √((Φ_w − cos φ)² + (xΦ_θ − sin φ)²) with φ = ξ + k_e x, cos ξ = (1 − kT)/f,
+        // sin ξ = −√(1 − cos²ξ) (eq. 2.4).
         let h = hull(SmithFactor::Effective);
         for i in 1..60 {
             let w = 0.05 * i as f64;

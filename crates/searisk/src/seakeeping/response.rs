@@ -22,7 +22,7 @@ pub enum Quantity {
     Heave,
     /// Pitch, bow down positive [rad/m].
     Pitch,
-    /// Roll, starboard down positive [rad/m] (decoupled, closed-form.md §6).
+    /// Roll, starboard down positive [rad/m] (decoupled, docs/decisions.md#d-ro-1).
     Roll,
     /// Roll velocity i|ϖ|φ [rad/s per m].
     RollVelocity,

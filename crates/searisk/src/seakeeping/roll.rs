@@ -1,5 +1,5 @@
-//! Decoupled roll in the closed form of the report's transverse-motions section (closed-form.md
-//! §6, R1–R9), with the decisions of DESIGN.md.
+//! Decoupled roll in the closed form of the report's transverse-motions section (R1–R9), with
+//! the decisions of docs/decisions.md#roll.
 //!
 //! (R1) (I₄ + A₄₄)φ̈ + B₄₄φ̇ + C₄₄φ = aF₄, solved at the encounter frequency (R2):
 //! Φ_φ = F₄ / (C₄₄ − ϖ²(I₄ + A₄₄) + i|ϖ|B₄₄)   [rad/m].
@@ -21,7 +21,7 @@ use super::encounter::Kinematics;
 use crate::error::{require_in, require_positive, Error, Result};
 use crate::numerics::sinc;
 
-/// Validity range of the b₄₄ fit in B/T with B = C_wp·B₀ (closed-form.md R7).
+/// Validity range of the b₄₄ fit in B/T with B = C_wp·B₀ (R7, docs/decisions.md#d-ro-4).
 pub const FIT_BT_RANGE: (f64, f64) = (3.0, 6.0);
 
 /// Default viscous roll damping as a fraction μ of critical.
@@ -87,8 +87,9 @@ impl RollOptions {
                 field: "C_wp·B₀/T (roll damping fit)".into(),
                 value: format!("{bt:.3}"),
                 allowed: format!(
-                    "{lo} to {hi} for the Frank close-fit b₄₄ (closed-form.md R7); outside it give \
-                     [roll] damping_fraction (or quadratic_damping_kn_m_s2) in the ship file"
+                    "{lo} to {hi} for the Frank close-fit b₄₄ (docs/decisions.md#d-ro-4); \
+                     outside it give [roll] damping_fraction (or quadratic_damping_kn_m_s2) \
+                     in the ship file"
                 ),
             });
         }
@@ -349,7 +350,7 @@ mod tests {
 
     #[test]
     fn roll_vanishes_as_the_encounter_frequency_vanishes() {
-        // closed-form.md §10 item 10, and ϖ = 0 exactly in following seas at ω = g/(V cos β).
+        // docs/decisions.md#k-cf item 10, and ϖ = 0 exactly in following seas at ω = g/(V cos β).
         let m = RollModel::new(&hull(), &RollOptions::default());
         for w in [1e-6, 1e-3, 0.02] {
             let (k, s) = kin(w, 0.0, 90.0);

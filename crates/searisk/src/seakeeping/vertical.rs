@@ -1,10 +1,10 @@
 //! Heave and pitch of the homogeneously loaded box, eqs. (1.1)–(1.13) (Jensen, Mansour & Olsen
 //! 2004, after Gerritsma & Beukelman 1964 strip theory without heave–pitch coupling).
 //!
-//! **Decision** (DESIGN.md): the box breadth is B = C_B·B₀ in A, f and η so that the box carries
-//! the ship's displacement.
+//! **Decision** (docs/decisions.md#d-cf-1): the box breadth is B = C_B·B₀ in A, f and η so that
+//! the box carries the ship's displacement.
 //!
-//! Complex form (closed-form.md §2): with F̃ = F/f and G̃ = G/f (real),
+//! Complex form (docs/decisions.md#d-cf-4): with F̃ = F/f and G̃ = G/f (real),
 //! E = (1 − kT) + i A²/(kBα³) (excitation), H = 1/[(1 − 2kTα²) + i A²/(kBα²)] (response factor),
 //! W/a = F̃EH and Θ/a = i s σ G̃EH, s = sgn cos β, σ = sgn α. Then |W| = ηF (1.11) and
 //! |Θ| = ηG (1.12). The factor σ refers the phase to e^{i|ϖ|t} in following seas faster than the
@@ -146,7 +146,7 @@ mod tests {
 
     #[test]
     fn long_wave_limit_heave_one_pitch_wave_slope() {
-        // closed-form.md §10 item 1: ω → 0 gives Φ_w → 1 and Φ_θ/k_e → 1; f, η → 1.
+        // docs/decisions.md#k-cf item 1: ω → 0 gives Φ_w → 1 and Φ_θ/k_e → 1; f, η → 1.
         let h = ssc3_box();
         let kin = Kinematics::new(1e-3, 15.0, PI, GRAVITY);
         let tr = h.transfer(&kin);
@@ -161,7 +161,8 @@ mod tests {
 
     #[test]
     fn beam_seas_have_no_pitch_and_heave_tends_to_one_half() {
-        // §10 item 2: β = 90° gives Φ_θ = 0 and F = κf; with the default κ, Φ_w → ½ as ω → ∞.
+        // docs/decisions.md#k-cf item 2: β = 90° gives Φ_θ = 0 and F = κf; with the default κ,
+        // Φ_w → ½ as ω → ∞.
         let h = ssc3_box();
         for w in [0.3, 1.0, 2.0] {
             let tr = h.transfer(&Kinematics::new(w, 10.0, PI / 2.0, GRAVITY));
@@ -184,7 +185,7 @@ mod tests {
 
     #[test]
     fn head_sea_heave_vanishes_at_lambda_equal_l_over_n() {
-        // §10 item 5: sin(k_eL/2) = 0 at λ = L/n in head seas.
+        // docs/decisions.md#k-cf item 5: sin(k_eL/2) = 0 at λ = L/n in head seas.
         let h = ssc3_box();
         for n in 1..4 {
             let k = 2.0 * PI * n as f64 / h.length;
@@ -196,7 +197,8 @@ mod tests {
 
     #[test]
     fn undamped_resonance_is_at_sqrt_g_over_2t() {
-        // §10 item 6: 1 − 2kTα² = 0 at ϖ_n = √(g/(2T)); there |H| = 1/(A²/(kBα²)).
+        // docs/decisions.md#k-cf item 6: 1 − 2kTα² = 0 at ϖ_n = √(g/(2T)); there
+        // |H| = 1/(A²/(kBα²)).
         let h = ssc3_box();
         let wn = (GRAVITY / (2.0 * h.draught)).sqrt();
         let tr = h.transfer(&Kinematics::new(wn, 0.0, PI, GRAVITY));

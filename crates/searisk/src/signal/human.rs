@@ -1,4 +1,4 @@
-//! Human-response processing of acceleration records (ISO 2631-1:1997; criteria.md §1–§3):
+//! Human-response processing of acceleration records (ISO 2631-1:1997; docs/decisions.md#d-rs-10):
 //! frequency weighting in the frequency domain and as a time-domain filter, weighted RMS, VDV,
 //! MSDV, MSI, crest factor, MTVV, and octave / one-third-octave band levels.
 //!

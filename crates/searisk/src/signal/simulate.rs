@@ -5,7 +5,7 @@
 //!
 //! For each direction μ_d (weight w_d) and frequency ω_i of the sea: amplitude
 //! a = √(2S(ω_i)Δω w_d), random phase φ (seeded), and the component is referred to e^{i|ϖ|t}
-//! (closed-form.md §0): ζ(t) = Σ a cos(|ϖ|t + σφ), r(t) = Σ a|Φ| cos(|ϖ|t + σφ + arg Φ).
+//! (docs/decisions.md#d-co-4): ζ(t) = Σ a cos(|ϖ|t + σφ), r(t) = Σ a|Φ| cos(|ϖ|t + σφ + arg Φ).
 //! The ship-fixed wave is thus seen at the encounter frequency, as a ship-borne probe sees it.
 
 use rand::Rng;

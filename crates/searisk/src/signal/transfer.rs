@@ -86,8 +86,8 @@ pub fn harmonic_fit(x: &[f64], fs: f64, f: f64) -> Result<Complex64> {
 
 /// A transfer function measured against the wave at a ship-fixed probe at x_p [m] from
 /// amidships, referred to the wave at amidships: H_0 = H_p·ζ(x_p)/ζ(0) = H_p·e^{−iσkx_p cos β}
-/// (the incident wave at x is e^{−iσkx cos β} relative to amidships, closed-form.md §4), with
-/// k the wave number [rad/m] and σ = sgn ϖ.
+/// (the incident wave at x is e^{−iσkx cos β} relative to amidships, docs/decisions.md#d-cf-7),
+/// with k the wave number [rad/m] and σ = sgn ϖ.
 pub fn refer_to_amidships(
     h_probe: Complex64,
     k: f64,

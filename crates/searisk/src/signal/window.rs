@@ -1,7 +1,7 @@
 //! Data windows for spectral analysis, with scipy's definitions (scipy.signal.windows).
 //!
 //! - Flat-top: the report's Appendix 1 window, w_i = Σ_k (−1)^k a_k cos(2πki/M) with
-//!   a = 0.21557895, 0.41663158, 0.277263158, 0.083578947, 0.006947368 (closed-form.md §12).
+//!   a = 0.21557895, 0.41663158, 0.277263158, 0.083578947, 0.006947368 (docs/decisions.md#d-rs-2).
 //!   The report's form, with i = 0…n−1 and ω_i = 2πi/n, is the **periodic** (DFT-even) variant,
 //!   scipy's `flattop(n, sym=False)`; the symmetric one uses M = n − 1.
 //! - Hann: 0.5 − 0.5 cos(2πi/M).

@@ -1,9 +1,9 @@
 //! Slamming and green-water counts, eqs. (7.2) and (7.3) (Ochi 1964).
 //!
-//! **Decision** (DESIGN.md): T_Z is the zero up-crossing period of the relative motion at the
-//! point, 2π s_r/s_rv, so the rate is Ochi's (1/2π)(s_rv/s_r) crossings per second times the
-//! per-cycle probability. Trim, sinkage and the bow wave are not in d and f_b; the counts carry
-//! large uncertainty (report §4.2.1.5).
+//! **Decision** (docs/decisions.md#d-st-4): T_Z is the zero up-crossing period of the relative
+//! motion at the point, 2π s_r/s_rv, so the rate is Ochi's (1/2π)(s_rv/s_r) crossings per second
+//! times the per-cycle probability. Trim, sinkage and the bow wave are not in d and f_b; the
+//! counts carry large uncertainty (report §4.2.1.5).
 
 use super::short_term::Moments;
 
@@ -75,7 +75,7 @@ mod tests {
 
     #[test]
     fn ochi_threshold_for_a_520_ft_ship_is_12_ft_per_s() {
-        // closed-form.md §9: 3.667 m/s for L = 158.5 m (12 ft/s = 3.6576 m/s).
+        // docs/decisions.md#d-st-4: 3.667 m/s for L = 158.5 m (12 ft/s = 3.6576 m/s).
         let v = slamming_threshold_velocity(158.5, 9.81);
         assert!((v - 3.667).abs() < 1e-3, "{v}");
     }

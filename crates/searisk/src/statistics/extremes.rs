@@ -4,9 +4,9 @@ use crate::error::{Error, Result};
 
 /// Eq. (7.1): most probable largest value in an exposure t [s], s̃ = s √(2 ln(t/T_R)).
 ///
-/// **Decision** (DESIGN.md): T_R is the response's own zero up-crossing period 2π√(m₀/m₂)
-/// [s] from encounter-frequency moments. N = t/T_R must exceed 1. A response with s = 0 has
-/// s̃ = 0 whatever T_R.
+/// **Decision** (docs/decisions.md#d-st-3): T_R is the response's own zero up-crossing period
+/// 2π√(m₀/m₂) [s] from encounter-frequency moments. N = t/T_R must exceed 1. A response with
+/// s = 0 has s̃ = 0 whatever T_R.
 pub fn most_probable_largest(std: f64, tz: Option<f64>, exposure: f64) -> Result<f64> {
     if std == 0.0 {
         return Ok(0.0);

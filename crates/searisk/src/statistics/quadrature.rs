@@ -3,7 +3,7 @@
 use crate::error::{Error, Result};
 use crate::waves::spectrum::check_omega_range;
 
-/// Default integration range [rad/s] (issue 2: `--omega-range` default 0.05:4.0).
+/// Default integration range [rad/s] (`--omega-range` default 0.05:4.0, docs/decisions.md#d-st-1).
 pub const DEFAULT_OMEGA_RANGE: (f64, f64) = (0.05, 4.0);
 
 /// Default number of Simpson intervals over the range: converged to 1e-4 relative on the seed

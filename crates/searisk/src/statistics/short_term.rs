@@ -16,7 +16,7 @@ use super::quadrature::FrequencyGrid;
 
 mod linearisation;
 
-/// Number of spreading directions used for short-crested seas (issue 2 §8).
+/// Number of spreading directions used for short-crested seas (docs/decisions.md#d-ws-7).
 pub const DEFAULT_DIRECTIONS: usize = 24;
 
 /// Encounter-frequency spectral moments of one response [unit², unit²/s², unit²/s⁴].
@@ -480,7 +480,8 @@ mod tests {
     #[test]
     fn quadrature_is_converged_to_1e_4() {
         // Refine the default grid four times; every moment of every response must agree within
-        // 1e-4 relative (issue 2 §4), at the speeds and headings of the default assessment.
+        // 1e-4 relative (docs/decisions.md#d-st-1), at the speeds and headings of the default
+        // assessment.
         let ship = Ship::from_toml(SSC3_TOML).unwrap();
         let (lo, hi) = DEFAULT_OMEGA_RANGE;
         for gamma in [1.0, 3.3, 6.0] {

@@ -16,7 +16,8 @@ use super::short_term::Moments;
 pub enum RowKind {
     /// A linear response.
     Response(Quantity),
-    /// Most probable largest hogging moment by the labelled surrogate split (closed-form.md §5.1).
+    /// Most probable largest hogging moment by the labelled surrogate split
+    /// (docs/decisions.md#d-cf-10).
     VbmHogSurrogate,
     /// Most probable largest sagging moment by the labelled surrogate split.
     VbmSagSurrogate,

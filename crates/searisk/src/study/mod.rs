@@ -13,7 +13,7 @@
 //!   manoeuvring tables are kept as they are;
 //! - the roll damping fraction is made explicit (the file's, else the default 0.05), so that a
 //!   variant whose C_wp·B/T leaves the 3–6 range of the Frank-fit damping is evaluated at the
-//!   range end rather than refused (closed-form.md R7; docs/ship-file.md).
+//!   range end rather than refused (docs/decisions.md#d-ro-4; docs/ship-file.md).
 
 pub mod parametric;
 pub mod pareto;

@@ -4,7 +4,7 @@
 //! (all in seconds, from moments of the one-sided spectrum in ω).
 
 /// Eq. (6.6), Gran (1992): T_S/T_z = √((10.89 + γ)(5 + γ))/(6.774 + γ) for the report's
-/// generalized JONSWAP, where T_S is the mean period T₁ (DESIGN.md).
+/// generalized JONSWAP, where T_S is the mean period T₁ (docs/decisions.md#d-ws-1).
 pub fn gran_ts_over_tz(gamma: f64) -> f64 {
     ((10.89 + gamma) * (5.0 + gamma)).sqrt() / (6.774 + gamma)
 }
@@ -33,7 +33,7 @@ pub fn pm_tz_over_tp() -> f64 {
 }
 
 /// Peak period of the report's generalized JONSWAP (6.2): ω_p = 1/(0.206 F₂ T_S), so
-/// T_p = 2π · 0.206 · F₂ · T_S (closed-form.md §8.1).
+/// T_p = 2π · 0.206 · F₂ · T_S (docs/decisions.md#d-ws-1).
 pub fn seed_tp_over_ts(gamma: f64) -> f64 {
     2.0 * std::f64::consts::PI * 0.206 * super::spectrum::seed_f1_f2(gamma).1
 }
@@ -44,14 +44,14 @@ mod tests {
 
     #[test]
     fn gran_relation_matches_the_reference_table() {
-        // closed-form.md §8.3: 1.0865 (γ = 1), 1.0773 (γ = 3.3).
+        // docs/decisions.md#d-ws-5: 1.0865 (γ = 1), 1.0773 (γ = 3.3).
         assert!((gran_ts_over_tz(1.0) - 1.0865).abs() < 5e-5);
         assert!((gran_ts_over_tz(3.3) - 1.0773).abs() < 5e-5);
     }
 
     #[test]
     fn dnv_polynomials_match_the_reference_table() {
-        // closed-form.md §8.3: T_z/T_p 0.7118, 0.7777; T₁/T_p 0.7735, 0.8348 at γ = 1, 3.3.
+        // docs/decisions.md#d-ws-5: T_z/T_p 0.7118, 0.7777; T₁/T_p 0.7735, 0.8348 at γ = 1, 3.3.
         assert!((dnv_tz_over_tp(1.0) - 0.7118).abs() < 5e-5);
         assert!((dnv_tz_over_tp(3.3) - 0.7777).abs() < 5e-5);
         assert!((dnv_t1_over_tp(1.0) - 0.7735).abs() < 5e-5);
@@ -60,7 +60,7 @@ mod tests {
 
     #[test]
     fn pm_exact_ratios_match_the_textbook() {
-        // closed-form.md §8.3 and the MHKiT (0, ∞) Tz/Tp = 5.68297/8 = 0.71037.
+        // docs/decisions.md#d-ws-4 and the MHKiT (0, ∞) Tz/Tp = 5.68297/8 = 0.71037.
         assert!(
             (pm_t1_over_tp() - 0.7718).abs() < 5e-5,
             "{}",

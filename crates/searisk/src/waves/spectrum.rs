@@ -1,7 +1,7 @@
 //! One-sided wave frequency spectra S(ω) [m²·s/rad].
 //!
 //! - [`Spectrum::SeedJonswap`]: the report's generalized JONSWAP, eqs. (6.2)–(6.5), in
-//!   (H_S, T_S, γ) with T_S the mean period T₁ (DESIGN.md).
+//!   (H_S, T_S, γ) with T_S the mean period T₁ (docs/decisions.md#d-ws-1).
 //! - [`Spectrum::Jonswap`]: DNV-RP-C205 §3.5.5 JONSWAP in (H_s, T_p, γ), normalised with
 //!   A_γ = 1 − 0.287 ln γ.
 //! - [`Spectrum::PiersonMoskowitz`]: the two-parameter Pierson–Moskowitz (ITTC/Bretschneider)
@@ -253,7 +253,8 @@ mod tests {
 
     #[test]
     fn all_spectra_carry_hs_squared_over_16_within_one_percent() {
-        // Issue 2 §2: ∫S dω = Hs²/16 within 1 % (the parametric forms are approximately normalised).
+        // docs/decisions.md#d-ws-8: ∫S dω = Hs²/16 within 1 % (the parametric forms are
+        // approximately normalised).
         for gamma in [1.0, 1.5, 2.0, 2.5, 3.0, 3.3, 4.0, 5.0, 6.0] {
             for (hs, t) in [(2.0, 8.0), (4.5, 9.0), (1.0, 4.0), (10.0, 15.0)] {
                 for s in [
@@ -271,7 +272,8 @@ mod tests {
 
     #[test]
     fn seed_jonswap_mean_period_is_ts() {
-        // closed-form.md §8.1: T₁ within 0.8 % of T_S and H_m0 within 0.4 % of H_S over 1 ≤ γ ≤ 6.
+        // docs/decisions.md#d-ws-1: T₁ within 0.8 % of T_S and H_m0 within 0.4 % of H_S over
+        // 1 ≤ γ ≤ 6.
         for gamma in [1.0, 2.0, 3.3, 4.5, 6.0] {
             let s = Spectrum::seed_jonswap(3.0, Period::Mean(7.0), gamma).unwrap();
             let m0 = moment(&s, 0, 1e-3, 60.0, 200_000);
@@ -288,7 +290,7 @@ mod tests {
         let s = Spectrum::seed_jonswap(2.0, Period::Mean(6.0), 3.3).unwrap();
         let wp = 2.0 * PI / s.peak_period();
         assert!(s.density(wp) > s.density(wp * 0.99) && s.density(wp) > s.density(wp * 1.01));
-        // Check ratios T₁/T_p of the integrated spectrum (closed-form.md §8.1): 0.772 (γ = 1),
+        // Check ratios T₁/T_p of the integrated spectrum (docs/decisions.md#d-ws-1): 0.772 (γ = 1),
         // 0.807 (2), 0.835 (3.3), 0.859 (5), given to three decimals.
         for (gamma, ratio) in [(1.0, 0.772), (2.0, 0.807), (3.3, 0.835), (5.0, 0.859)] {
             let s = Spectrum::seed_jonswap(2.0, Period::Mean(6.0), gamma).unwrap();

@@ -1,8 +1,9 @@
 //! Directional spreading for short-crested seas, eqs. (6.7)–(6.8).
 //!
 //! S(ω, μ) = S(ω) D(μ), D(μ) = C_n cosⁿ μ for |μ| ≤ π/2, where μ is the angle of a wave component
-//! from the main direction. **Decision** (DESIGN.md): C_n = Γ(n/2 + 1)/(√π Γ(n/2 + ½)), so that
-//! ∫D dμ = 1 (the report calls the constant A and leaves it undefined).
+//! from the main direction. **Decision** (docs/decisions.md#d-ws-6):
+//! C_n = Γ(n/2 + 1)/(√π Γ(n/2 + ½)), so that ∫D dμ = 1 (the report calls the constant A and
+//! leaves it undefined).
 
 use crate::error::{Error, Result};
 
@@ -50,7 +51,7 @@ impl Spreading {
 
     /// `count` directions μ_j (midpoints of equal cells over (−π/2, π/2)) with weights
     /// D(μ_j)Δμ rescaled to sum to exactly 1, so that the long-crested variance is kept
-    /// (closed-form.md §7).
+    /// (docs/decisions.md#d-ws-7).
     pub fn discretize(&self, count: usize) -> Vec<(f64, f64)> {
         let count = count.max(1);
         let d_mu = std::f64::consts::PI / count as f64;
@@ -74,7 +75,7 @@ mod tests {
 
     #[test]
     fn constants_match_the_table() {
-        // closed-form.md §7: 2/π, 8/(3π), 1.01859, 1.16411, 1.29345; exactly (Wallis):
+        // docs/decisions.md#d-ws-6: 2/π, 8/(3π), 1.01859, 1.16411, 1.29345; exactly (Wallis):
         // 2/π, 8/(3π), 16/(5π), 128/(35π), 256/(63π).
         let pi = std::f64::consts::PI;
         for (n, c) in [

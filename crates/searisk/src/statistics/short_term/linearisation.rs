@@ -1,4 +1,5 @@
-//! Stochastic linearisation of quadratic roll damping in irregular seas (issue 3 §1(b)).
+//! Stochastic linearisation of quadratic roll damping in irregular seas
+//! (docs/decisions.md#d-ro-10).
 //!
 //! B₂φ̇|φ̇| is replaced by the equivalent linear (B_eq − B₁)φ̇ that minimises the mean-square error
 //! for a Gaussian φ̇: B_eq − B₁ = √(8/π)σ_φ̇B₂ (e.g. Roberts & Spanos 1990, *Random Vibration
