@@ -1,4 +1,4 @@
-//! Benchmarks of the design studies (issue 5, "Speed"), on the 2 cores here:
+//! Benchmarks of the design studies (docs/risk.md, "Speed"), on the 2 cores here:
 //!
 //! - `parametric_study`: the report's Appendix 2 study, 25 SuperSeaCat 3 variants × 2 speeds ×
 //!   7 headings, significant values in Hs 2.5 m, Tp 8 s, cos² (the default 801-frequency grid);

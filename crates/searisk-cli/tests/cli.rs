@@ -185,7 +185,7 @@ fn slamming_rate_depends_on_the_upper_frequency_limit() {
             .to_string();
         l.split(',').nth(2).unwrap().parse().unwrap()
     };
-    // closed-form.md §4: with forward speed the relative-velocity variance grows with the limit.
+    // docs/decisions.md#d-cf-8: with forward speed the relative-velocity variance grows with the limit.
     assert!(rate("0.05:6.0") > rate("0.05:3.0"));
 }
 
@@ -379,7 +379,10 @@ fn bad_sea_states_and_options() {
         .code(),
         Some(2)
     );
-    assert_eq!(run(&["--omega-range", "3:1"]).status.code(), Some(2));
+    // A range that reads but is empty is bad input (1), as in a file; one that does not read
+    // is a usage error (2).
+    assert_eq!(run(&["--omega-range", "3:1"]).status.code(), Some(1));
+    assert_eq!(run(&["--omega-range", "3:x"]).status.code(), Some(2));
     assert_eq!(run(&["--tz", "6"]).status.code(), Some(2), "two periods");
 }
 

@@ -82,7 +82,7 @@ pub struct AnalyzeArgs {
     pub format: Format,
 }
 
-/// Columns of `stats.csv` (fixed by the issue).
+/// Columns of `stats.csv` (fixed names that scripts rely on; docs/records.md).
 pub const RECORD_STATS_COLUMNS: [&str; 9] = [
     "channel", "mean", "std", "hm0", "h13", "tz_s", "max", "min", "unit",
 ];

@@ -86,8 +86,8 @@ pub fn roll_header(ship: &Ship) -> String {
 pub fn is(r: &StatRow, kind: RowKind, point: Option<usize>) -> bool {
     r.kind == kind && r.point == point
 }
-/// The `zones.csv` table (`hs_over_lambda,lambda_over_l,fn,heading_deg,zone`, names fixed by
-/// the issue), shared with `surf-riding-map`.
+/// The `zones.csv` table (`hs_over_lambda,lambda_over_l,fn,heading_deg,zone`, fixed names that
+/// scripts rely on; docs/dynamic-stability.md), shared with `surf-riding-map`.
 pub(crate) fn zones_table(
     extra: &[String],
     rows: impl Iterator<Item = (f64, f64, f64, f64, Zone)>,

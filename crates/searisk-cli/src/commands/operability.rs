@@ -77,7 +77,7 @@ pub struct OperabilityArgs {
     pub format: Format,
 }
 
-/// Columns of `operability.csv` (fixed by the issue).
+/// Columns of `operability.csv` (fixed names that scripts rely on; docs/criteria.md).
 pub const OPERABILITY_COLUMNS: [&str; 4] = [
     "speed_kn",
     "heading_deg",

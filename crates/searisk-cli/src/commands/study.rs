@@ -94,7 +94,8 @@ pub fn run(c: &StudyCommand) -> Result<String> {
         "the report's parametric study (Appendix 2): SuperSeaCat 3, B and T at -20, -10, 0, +10, +20 %, CoG and k_yy kept, k_xx = 0.4 B".into(),
         sea_line(&a.sea),
     ];
-    // The varied ship-file keys first (the column names), the report's name last.
+    // The varied ship-file keys first (the column names of docs/risk.md, Design studies), the
+    // report's name last.
     let mut cols = vec![
         "breadth_waterline_m",
         "draught_m",

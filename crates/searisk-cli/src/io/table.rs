@@ -13,7 +13,7 @@ pub enum Format {
     Json,
 }
 
-/// The conventions every output states (DESIGN.md).
+/// The conventions every output states (docs/decisions.md#d-co-7).
 pub const CONVENTIONS: &[&str] = &[
     "units: SI (m, s, rad, N); speeds in kn and headings in deg where the column says so",
     "axes: x forward from amidships, y to port, z up from the calm waterline; pitch positive bow down",
