@@ -126,14 +126,15 @@ pub fn run(a: &SimulateArgs) -> Result<String> {
     text += &cols.join(",");
     text.push('\n');
     for i in 0..samples {
-        text += &format!("{:.4},{:.6}", i as f64 / a.fs, wave[i]);
+        let num = crate::io::table::round_trip_num;
+        text += &format!("{},{}", num(i as f64 / a.fs), num(wave[i]));
         for (r, s) in responses.iter().zip(&series) {
             let v = if matches!(r.quantity, Quantity::Pitch | Quantity::Roll) {
                 s[i].to_degrees()
             } else {
                 s[i]
             };
-            text += &format!(",{v:.6e}");
+            text += &format!(",{}", num(v));
         }
         text.push('\n');
     }

@@ -91,6 +91,14 @@ impl Cell {
             Cell::Empty => String::new(),
         }
     }
+    /// The CSV form: numbers in the shortest text that reads back to the same `f64`.
+    fn csv_text(&self) -> String {
+        match self {
+            Cell::Num(v) => round_trip_num(*v),
+            c => c.text(),
+        }
+    }
+
     fn json(&self) -> serde_json::Value {
         match self {
             Cell::Text(s) => serde_json::Value::String(s.clone()),
@@ -101,7 +109,21 @@ impl Cell {
     }
 }
 
-/// Numbers to 6 significant digits, without exponent for ordinary magnitudes.
+/// A number in the shortest text that reads back to the same `f64` (Rust's shortest round-trip
+/// formatting), positional for 1e-4 ≤ |v| < 1e15 and with an exponent otherwise, so that CSV
+/// files carry every digit (a Welch spectrum read back from a 6-digit file differed from
+/// scipy's by 4e-6 of its peak).
+pub fn round_trip_num(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || (1e-4..1e15).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// Numbers to 6 significant digits, without exponent for ordinary magnitudes: for tables that
+/// people read (CSV and JSON carry every digit, see [`round_trip_num`]).
 pub fn format_num(v: f64) -> String {
     if v == 0.0 {
         return "0".into();
@@ -161,7 +183,7 @@ impl Table {
         let mut w = csv::Writer::from_writer(vec![]);
         w.write_record(&self.columns)?;
         for r in &self.rows {
-            w.write_record(r.iter().map(Cell::text))?;
+            w.write_record(r.iter().map(Cell::csv_text))?;
         }
         out.push_str(std::str::from_utf8(
             &w.into_inner().context("flushing CSV")?,
@@ -237,6 +259,31 @@ mod tests {
         assert_eq!(format_num(123456.789), "123457");
         assert_eq!(format_num(-2.5), "-2.5");
         assert_eq!(format_num(1.5e9), "1.50000e9");
+    }
+
+    #[test]
+    fn csv_numbers_read_back_to_the_same_f64() {
+        for v in [
+            0.1 + 0.2,
+            std::f64::consts::PI,
+            -2.5e-29,
+            1.0 / 3.0 * 1e20,
+            123456.789,
+            f64::MIN_POSITIVE,
+            f64::MAX,
+            0.0,
+            -0.0,
+            1e-4,
+            9.99e14,
+        ] {
+            let s = round_trip_num(v);
+            assert_eq!(s.parse::<f64>().unwrap().to_bits(), v.to_bits(), "{v} as {s}");
+            assert!(s.len() <= 24, "{s}");
+        }
+        let mut t = Table::new(vec![], &["x"]);
+        t.rows.push(vec![Cell::Num(0.1 + 0.2)]);
+        assert_eq!(t.csv().unwrap(), "x\n0.30000000000000004\n");
+        assert_eq!(t.text().lines().nth(1).unwrap().trim(), "0.3");
     }
 
     #[test]
