@@ -11,6 +11,7 @@ use searisk::risk::assessment::{assess, RiskReport};
 use searisk::risk::bending::iacs_wave_moment;
 use searisk::risk::longterm::{
     local_wave_weights, long_term, surf_riding_grid, LongTerm, LossModels, LossOfControl, Options,
+    Policy,
 };
 use searisk::risk::profile::Profile;
 use searisk::statistics::FrequencyGrid;
@@ -131,16 +132,34 @@ pub fn evaluate_with(
     Ok((lt, report, vbm_limit))
 }
 
-/// The risk lines of `searisk assess`: the ship on the example Irish Sea profile, with the
+/// The risk lines of `searisk assess`: the ship on the example Irish Sea climate and hours at
+/// the ship's own service speed (the profile's 38 kn are the SuperSeaCat 3's), with the
 /// loss-of-control events from the surf-riding sum only (the 4-DOF broaching events take a few
-/// seconds more: `searisk risk --profile profiles/irish-sea.toml`).
+/// seconds more: `searisk risk --profile profiles/irish-sea.toml`). A ship without
+/// `service_speed_kn` gets one line saying why there is no risk summary.
 pub fn assess_lines(ship: &Ship, ship_path: Option<&Path>) -> Result<Vec<String>> {
+    let Some(service) = ship.service_speed else {
+        return Ok(vec![
+            "risk: skipped, the ship file has no service_speed_kn (the example profile is run at \
+             the ship's own service speed; or run searisk risk with a profile of the ship's own)"
+                .to_string(),
+        ]);
+    };
     let mut profile = load_profile(IRISH_SEA_TOML, Path::new("profiles"))?;
     profile.loss_of_control = LossOfControl::SurfRiding;
+    for leg in &mut profile.legs {
+        leg.speeds = vec![(service, 1.0)];
+    }
+    if let Policy::Reduce { min_speed, .. } = &mut profile.policy {
+        *min_speed = min_speed.min(service);
+    }
     let (lt, report, vbm_limit) = evaluate(ship, ship_path, &profile)?;
     let mut v = vec![format!(
-        "risk on the example profile ({}, {} h/year; broaching events: searisk risk --profile profiles/irish-sea.toml):",
-        profile.name, lt.hours_per_year
+        "risk on the example profile's climate and hours at the ship's service speed {} kn ({}, {} \
+         h/year; broaching events: searisk risk --profile profiles/irish-sea.toml):",
+        crate::io::format_num(searisk::units::ms_to_knots(service)),
+        profile.name,
+        lt.hours_per_year
     )];
     for r in report.rows.iter().filter(|r| r.event.per_year > 0.0) {
         v.push(format!(
