@@ -177,7 +177,63 @@ fn scatter_prints_the_builtin_climate_summing_to_one() {
         .map(|l| l.split(',').nth(2).unwrap().parse::<f64>().unwrap())
         .sum();
     assert!((total - 1.0).abs() < 1e-4, "{total}");
-    let o = searisk(&["scatter", "--builtin", "iacs-north-atlantic"]);
+    // The IACS Rec. 34 North Atlantic table: its 197 non-zero cells, the commonest H_s 1.5 m,
+    // T_z 7.5 s, with 7738.0 of 100 000 occurrences.
+    for format in [None, Some("csv")] {
+        let mut args = vec!["scatter", "--builtin", "iacs-north-atlantic"];
+        args.extend(format.iter().flat_map(|f| ["--format", *f]));
+        let o = searisk(&args);
+        let (s, e) = out(&o);
+        assert!(o.status.success(), "{e}");
+        assert!(s.contains("IACS Rec. 34"), "{s}");
+        let rows: Vec<Vec<&str>> = s
+            .lines()
+            .filter(|l| !l.starts_with('#'))
+            .map(|l| l.split(',').collect())
+            .collect();
+        assert_eq!(rows[0], ["hs_m", "tz_s", "probability"]);
+        assert_eq!(rows.len(), 1 + 197);
+        let p: Vec<f64> = rows[1..].iter().map(|r| r[2].parse().unwrap()).collect();
+        assert!((p.iter().sum::<f64>() - 1.0).abs() < 1e-4);
+        let top = rows[1..]
+            .iter()
+            .max_by(|a, b| {
+                a[2].parse::<f64>()
+                    .unwrap()
+                    .total_cmp(&b[2].parse().unwrap())
+            })
+            .unwrap();
+        assert_eq!((top[0], top[1], top[2]), ("1.5", "7.5", "0.07738"));
+    }
+    let o = searisk(&["scatter", "--builtin", "nowhere"]);
     let (_, e) = out(&o);
-    assert!(!o.status.success() && e.contains("not built in"), "{e}");
+    assert_eq!(o.status.code(), Some(1));
+    assert!(e.contains("iacs-north-atlantic, dnv-north-atlantic"), "{e}");
+}
+
+#[test]
+fn risk_runs_a_profile_on_the_iacs_table() {
+    let dir = tempfile::tempdir().unwrap();
+    let profile = quick_profile(dir.path());
+    let text = std::fs::read_to_string(&profile).unwrap();
+    let p = dir.path().join("iacs.toml");
+    std::fs::write(
+        &p,
+        text.replace(
+            "scatter = \"irish-sea-scatter.csv\"",
+            "scatter = \"builtin:iacs-north-atlantic\"",
+        ),
+    )
+    .unwrap();
+    let delay = |profile: &str| {
+        let o = searisk(&["risk", "--profile", profile, "--format", "json"]);
+        let (s, e) = out(&o);
+        assert!(o.status.success(), "{e}");
+        let j: serde_json::Value = serde_json::from_str(&s).unwrap();
+        assert!(j["events"].as_array().unwrap().len() >= 5);
+        j["costs"]["delay_per_year"].as_f64().unwrap()
+    };
+    // The open North Atlantic costs more time to speed reduction than the Irish Sea.
+    let (ocean, irish) = (delay(p.to_str().unwrap()), delay(&profile));
+    assert!(ocean > irish && irish > 0.0, "{ocean} vs {irish}");
 }

@@ -3,13 +3,13 @@
 
 use searisk::criteria::check::Plan;
 use searisk::criteria::operability::{
-    limiting_hs, operability_grid, percentage_operability, PeriodRule, ScatterCell, SeaModel,
-    HS_BRACKET,
+    limiting_hs, operability_grid, percentage_operability, PeriodRule, SeaModel, HS_BRACKET,
 };
 use searisk::criteria::sets::CriteriaSet;
 use searisk::ship::SSC3_TOML;
 use searisk::statistics::{FrequencyGrid, ShortTerm};
 use searisk::units::knots_to_ms;
+use searisk::waves::scatter::{RawCell, Scatter};
 use searisk::waves::Spreading;
 use searisk::Ship;
 
@@ -107,25 +107,39 @@ fn percentage_operability_weights_the_scatter_diagram() {
     let grid = FrequencyGrid::simpson(0.05, 4.0, 200).unwrap();
     let speeds = [knots_to_ms(38.0)];
     let headings = [180f64.to_radians(), 90f64.to_radians()];
-    let run = |cells: &[ScatterCell], w: &[f64]| {
-        percentage_operability(&ship, &set, cells, 3.3, None, &grid, &speeds, &headings, w).unwrap()
-            [0]
+    let run = |cells: &[RawCell], w: &[f64]| {
+        let s = Scatter::new("test", cells.to_vec()).unwrap();
+        percentage_operability(&ship, &set, &s, 3.3, None, &grid, &speeds, &headings, w).unwrap()[0]
     };
-    let calm = [ScatterCell {
-        hs: 0.1,
-        tz: 5.0,
-        probability: 3.0,
+    let calm = [RawCell {
+        hs_m: 0.1,
+        tz_s: 5.0,
+        weight: 3.0,
     }];
-    let storm = [ScatterCell {
-        hs: 15.0,
-        tz: 10.0,
-        probability: 1.0,
+    let storm = [RawCell {
+        hs_m: 15.0,
+        tz_s: 10.0,
+        weight: 1.0,
     }];
     assert!((run(&calm, &[1.0, 1.0]) - 1.0).abs() < 1e-12);
     assert_eq!(run(&storm, &[1.0, 1.0]), 0.0);
     let both = [calm[0], storm[0]];
     // Probabilities are normalised: 3 : 1.
     assert!((run(&both, &[1.0, 0.0]) - 0.75).abs() < 1e-12);
+    // Weights of 1e308 and more (their plain sum overflows) give the answer of the same diagram scaled
+    // to sum 1, not 0.
+    let huge = [
+        RawCell {
+            weight: 1.5e308,
+            ..calm[0]
+        },
+        RawCell {
+            weight: 0.5e308,
+            ..storm[0]
+        },
+    ];
+    assert!((run(&huge, &[1.0, 0.0]) - 0.75).abs() < 1e-12);
+    let both = Scatter::new("test", both).unwrap();
     let err = percentage_operability(
         &ship,
         &set,

@@ -2,7 +2,6 @@
 //! closed forms: event rates, the H_s² scaling, hours weighting of legs, the speed policy, the
 //! long-term VBM distribution and the cost breakdown.
 
-use searisk::criteria::operability::ScatterCell;
 use searisk::criteria::sets::CriteriaSet;
 use searisk::risk::assessment::assess;
 use searisk::risk::bending::{iacs_wave_moment, vbm_distribution};
@@ -14,6 +13,7 @@ use searisk::statistics::events::{slamming, slamming_threshold_velocity};
 use searisk::statistics::{FrequencyGrid, SeaState, ShortTerm};
 use searisk::units::knots_to_ms;
 use searisk::waves::periods::dnv_tz_over_tp;
+use searisk::waves::scatter::{RawCell, Scatter};
 use searisk::waves::spectrum::Period;
 use searisk::waves::Spectrum;
 
@@ -27,11 +27,11 @@ fn options(vbm_limit: f64) -> Options {
     }
 }
 
-fn leg(hours: f64, cells: Vec<ScatterCell>, beta_deg: f64, kn: f64) -> Leg {
+fn leg(hours: f64, cells: Vec<RawCell>, beta_deg: f64, kn: f64) -> Leg {
     Leg {
         name: "test".into(),
         hours_per_year: hours,
-        scatter: cells,
+        scatter: Scatter::new("test", cells).unwrap(),
         headings: vec![(beta_deg.to_radians(), 1.0)],
         speeds: vec![(knots_to_ms(kn), 1.0)],
     }
@@ -42,10 +42,10 @@ fn one_sea_state_reproduces_the_short_term_rates() {
     let ship = Ship::from_toml(SSC3_TOML).unwrap();
     let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp).unwrap();
     let (hs, tz, kn, beta) = (2.0, 6.5, 30.0, 150.0);
-    let cell = ScatterCell {
-        hs,
-        tz,
-        probability: 1.0,
+    let cell = RawCell {
+        hs_m: hs,
+        tz_s: tz,
+        weight: 1.0,
     };
     let lt = long_term(
         &ship,
@@ -103,15 +103,15 @@ fn one_sea_state_reproduces_the_short_term_rates() {
 fn legs_weigh_by_their_hours_and_cells_by_probability() {
     let ship = Ship::from_toml(SSC3_TOML).unwrap();
     let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp).unwrap();
-    let a = ScatterCell {
-        hs: 1.5,
-        tz: 5.5,
-        probability: 1.0,
+    let a = RawCell {
+        hs_m: 1.5,
+        tz_s: 5.5,
+        weight: 1.0,
     };
-    let b = ScatterCell {
-        hs: 3.0,
-        tz: 7.5,
-        probability: 1.0,
+    let b = RawCell {
+        hs_m: 3.0,
+        tz_s: 7.5,
+        weight: 1.0,
     };
     let run = |legs: &[Leg]| {
         long_term(
@@ -132,16 +132,7 @@ fn legs_weigh_by_their_hours_and_cells_by_probability() {
     ]);
     let mixed = run(&[leg(
         1000.0,
-        vec![
-            ScatterCell {
-                probability: 0.3,
-                ..a
-            },
-            ScatterCell {
-                probability: 0.7,
-                ..b
-            },
-        ],
+        vec![RawCell { weight: 0.3, ..a }, RawCell { weight: 0.7, ..b }],
         180.0,
         35.0,
     )]);
@@ -171,10 +162,10 @@ fn speed_reduction_meets_the_set_and_costs_time() {
     let ship = Ship::from_toml(SSC3_TOML).unwrap();
     let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp).unwrap();
     // A rough head sea at 40 kn fails the fast-craft set.
-    let cell = ScatterCell {
-        hs: 3.5,
-        tz: 7.5,
-        probability: 1.0,
+    let cell = RawCell {
+        hs_m: 3.5,
+        tz_s: 7.5,
+        weight: 1.0,
     };
     let keep = long_term(
         &ship,
@@ -237,11 +228,14 @@ fn long_term_vbm_mixes_conditions_by_their_cycles() {
 #[test]
 fn profile_file_is_validated_and_costs_add_up() {
     let cells = |_: &str| {
-        Ok(vec![ScatterCell {
-            hs: 2.0,
-            tz: 6.5,
-            probability: 5.0,
-        }])
+        Scatter::new(
+            "x.csv",
+            [RawCell {
+                hs_m: 2.0,
+                tz_s: 6.5,
+                weight: 5.0,
+            }],
+        )
     };
     let text = r#"
 [profile]
@@ -265,7 +259,7 @@ severity = "catastrophic"
 schedule_cost_per_hour = 100.0
 "#;
     let p = Profile::from_toml(text, cells).unwrap();
-    assert_eq!(p.legs[0].scatter[0].probability, 1.0);
+    assert_eq!(p.legs[0].scatter.cells()[0].probability, 1.0);
     // A share of the profile's hours.
     let shared = text
         .replace("hours_per_year = 1000.0", "share = 0.25")
@@ -355,10 +349,10 @@ fn four_dof_loss_of_control_weighs_the_zones_of_the_local_waves() {
     let fn_cr = surf_riding_grid(&ship, &hull).unwrap().unwrap();
     let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp).unwrap();
     let (hs, tz, kn) = (3.0, 7.5, 30.0);
-    let cell = ScatterCell {
-        hs,
-        tz,
-        probability: 1.0,
+    let cell = RawCell {
+        hs_m: hs,
+        tz_s: tz,
+        weight: 1.0,
     };
     let mut o = options(1e12);
     o.loss_of_control = LossOfControl::FourDof;

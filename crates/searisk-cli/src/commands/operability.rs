@@ -308,6 +308,11 @@ pub fn run(a: &OperabilityArgs) -> Result<String> {
             &weights,
         )?;
         let mut extra = study.header();
+        extra.push(format!(
+            "scatter diagram: {} ({} cells, probabilities normalised to sum 1)",
+            cells.source(),
+            cells.len()
+        ));
         extra.push("operability: fraction of time every criterion is met over the scatter diagram and heading weights; \
             Tp = Tz / (Tz/Tp)(gamma) per DNV-RP-C205".into());
         let mut t = Table::new(header(&extra), &["speed_kn", "operability"]);

@@ -47,14 +47,11 @@ pub fn load_profile(text: &str, dir: &Path) -> Result<Profile> {
     Ok(Profile::from_toml(text, |name| {
         let path = dir.join(name);
         if name == "builtin:irish-sea" || (name == "irish-sea-scatter.csv" && !path.exists()) {
-            return crate::io::scatter::parse_scatter(
-                IRISH_SEA_SCATTER,
-                "built-in irish-sea-scatter.csv",
-            )
-            .map_err(|e| searisk::Error::Parse(format!("{e:#}")));
+            return crate::io::scatter::parse_scatter(IRISH_SEA_SCATTER, "builtin:irish-sea")
+                .map_err(|e| searisk::Error::Parse(format!("{e:#}")));
         }
         if let Some(b) = name.strip_prefix("builtin:") {
-            return searisk::risk::scatter::builtin(b);
+            return searisk::waves::scatter::builtin(b).cloned();
         }
         crate::io::scatter::read_scatter(&path).map_err(|e| searisk::Error::Parse(format!("{e:#}")))
     })?)

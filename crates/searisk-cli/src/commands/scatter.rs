@@ -3,11 +3,12 @@
 use crate::io::{header, Format, Table};
 use anyhow::Result;
 use clap::Args;
+use searisk::waves::scatter::{builtin, builtin_description};
 
 /// Arguments of `searisk scatter`.
 #[derive(Args, Debug)]
 pub struct ScatterArgs {
-    /// `dnv-north-atlantic` (or `iacs-north-atlantic`, which needs the transcribed table).
+    /// `iacs-north-atlantic` (IACS Rec. 34 table) or `dnv-north-atlantic` (DNV-RP-C205 model).
     #[arg(long, value_name = "NAME")]
     pub builtin: String,
     /// Output format.
@@ -17,15 +18,18 @@ pub struct ScatterArgs {
 
 /// `searisk scatter`.
 pub fn run(a: &ScatterArgs) -> Result<String> {
-    let cells = searisk::risk::scatter::builtin(&a.builtin)?;
+    let scatter = builtin(&a.builtin)?;
     let mut t = Table::new(
         header(&[
-            format!("built-in scatter diagram {}: probabilities sum to 1", a.builtin),
-            "DNV-RP-C205 North Atlantic joint model (Weibull Hs, log-normal Tz|Hs) on the IACS class grid; coefficients [to verify against the primary text]".into(),
+            format!(
+                "built-in scatter diagram {}: probabilities sum to 1",
+                a.builtin
+            ),
+            builtin_description(&a.builtin).unwrap_or_default().into(),
         ]),
         &["hs_m", "tz_s", "probability"],
     );
-    for c in cells {
+    for c in scatter {
         t.rows
             .push(vec![c.hs.into(), c.tz.into(), c.probability.into()]);
     }

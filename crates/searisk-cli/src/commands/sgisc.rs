@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
-use searisk::broaching::sgisc::{critical_grid, grid, level2_on_grid, SeaCell, R_SR};
+use searisk::broaching::sgisc::{critical_grid, grid, level2_on_grid, R_SR};
 use searisk::broaching::surf_riding::{
     level1_vulnerable, melnikov_threshold, surge_force_amplitude, surge_force_on_stations,
 };
@@ -61,7 +61,12 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
     // Level 2 needs the hull, the surge model and a scatter table.
     let mut reason = None;
     let mut result = None;
-    match (&ship.hull, &ship.propulsion, &a.scatter) {
+    let sea = a
+        .scatter
+        .as_deref()
+        .map(crate::io::scatter::read_scatter)
+        .transpose()?;
+    match (&ship.hull, &ship.propulsion, &sea) {
         (None, ..) => reason = Some("no [hull] table in the ship file".to_string()),
         (_, None, _) => reason = Some("no [propulsion] table in the ship file".to_string()),
         (Some(_), Some(model), scatter) => {
@@ -72,26 +77,12 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
                 let f = surge_force_on_stations(&stations, ship.rho, ship.g, lambda, s * lambda)?;
                 Ok(melnikov_threshold(model, f, lambda, l, ship.g)?.froude)
             };
-            let sea: Vec<SeaCell> = match scatter {
-                Some(p) => crate::io::scatter::read_scatter(p)?
-                    .into_iter()
-                    .map(|c| SeaCell {
-                        hs: c.hs,
-                        tz: c.tz,
-                        weight: c.probability,
-                    })
-                    .collect(),
-                None => Vec::new(),
-            };
-            if sea.is_empty() {
-                reason = Some(
-                    "no scatter table: give --scatter FILE (hs_m,tz_s,probability); the Circular's table is not \
-                     built in yet"
-                        .into(),
-                );
+            if scatter.is_none() {
+                reason =
+                    Some("no scatter table: give --scatter FILE (hs_m,tz_s,probability)".into());
             }
             // The Fn_cr grid, computed when it is written or C needs it.
-            if a.out.is_some() || !sea.is_empty() {
+            if a.out.is_some() || scatter.is_some() {
                 let fn_cr = critical_grid(critical)?;
                 if let Some(dir) = &a.out {
                     let (rs, ss, _, _) = grid();
@@ -107,8 +98,8 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
                         .with_context(|| format!("creating {}", dir.display()))?;
                     write_atomic(&dir.join("fn_cr.csv"), t.csv()?.as_bytes())?;
                 }
-                if !sea.is_empty() {
-                    result = Some(level2_on_grid(froude, l, ship.g, &sea, fn_cr)?);
+                if let Some(sea) = scatter {
+                    result = Some(level2_on_grid(froude, l, ship.g, sea, fn_cr)?);
                 }
             }
         }

@@ -1,6 +1,9 @@
 //! IMO second-generation intact stability criteria, surf-riding/broaching, Level 2
 //! (broaching.md §1.2): C = Σ_{H_s,T_z} W(H_s, T_z) Σ_i Σ_j w_ij C2_ij ≤ R_SR = 0.005.
 //!
+//! - W(H_s, T_z): a validated scatter diagram ([`Scatter`]); IMO MSC.1/Circ.1652 uses the IACS
+//!   Rec. 34 North Atlantic table, built in as
+//!   [`builtin("iacs-north-atlantic")`](crate::waves::scatter::builtin).
 //! - Local-wave grid: r = λ/L on 1.0…3.0 (Δr = 0.025, 80 cells), s = H/λ on 0.03…0.15
 //!   (Δs = 0.0012, 100 cells). **Decision:** the nodes are the cell mid-points (the Circular's
 //!   choice is [to verify]), so the cells tile the stated ranges exactly.
@@ -10,7 +13,8 @@
 //!   𝓛(ν) = 2/(1 + (1 + ν²)^{−½}), with R = √2 H/H_s, τ = √(2πλ/g)/T₀₁, T₀₁ = 1.086 T_z and
 //!   ν = 0.425 [to verify]. The grid sum is not renormalised.
 
-use crate::error::{Error, Result};
+use crate::error::Result;
+use crate::waves::Scatter;
 
 /// R_SR of the criterion.
 pub const R_SR: f64 = 0.005;
@@ -44,17 +48,6 @@ pub fn weight(s: f64, r: f64, hs: f64, tz: f64, length: f64, g: f64, (ds, dr): (
     longuet_higgins(big_r, tau, NU) * length * tau / (std::f64::consts::SQRT_2 * hs) * ds * dr
 }
 
-/// One sea state of the scatter table.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SeaCell {
-    /// H_s [m].
-    pub hs: f64,
-    /// T_z [s].
-    pub tz: f64,
-    /// Weight W (any scale; normalised by the total).
-    pub weight: f64,
-}
-
 /// The Level 2 result.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Level2 {
@@ -79,12 +72,12 @@ pub fn critical_grid(mut critical: impl FnMut(f64, f64) -> Result<f64>) -> Resul
 }
 
 /// C for a ship of length L [m] at Froude number `froude`, with Fn_cr(r, s) from `critical`
-/// and the scatter table `sea` (weights normalised to sum 1).
+/// and the scatter diagram `sea` (W: its probabilities).
 pub fn level2(
     froude: f64,
     length: f64,
     g: f64,
-    sea: &[SeaCell],
+    sea: &Scatter,
     critical: impl FnMut(f64, f64) -> Result<f64>,
 ) -> Result<Level2> {
     level2_on_grid(froude, length, g, sea, critical_grid(critical)?)
@@ -181,24 +174,12 @@ pub fn level2_on_grid(
     froude: f64,
     length: f64,
     g: f64,
-    sea: &[SeaCell],
+    sea: &Scatter,
     fn_cr: Vec<Vec<f64>>,
 ) -> Result<Level2> {
-    let total: f64 = sea.iter().map(|c| c.weight).sum();
-    if total.is_nan()
-        || total <= 0.0
-        || sea
-            .iter()
-            .any(|c| !(c.hs > 0.0 && c.tz > 0.0 && c.weight >= 0.0))
-    {
-        return Err(Error::Inconsistent(
-            "the scatter table needs positive Hs and Tz and non-negative weights with a positive total".into(),
-        ));
-    }
     let mut c = 0.0;
     for cell in sea {
-        c += cell.weight / total
-            * sea_state_probability(froude, length, g, cell.hs, cell.tz, &fn_cr);
+        c += cell.probability * sea_state_probability(froude, length, g, cell.hs, cell.tz, &fn_cr);
     }
     Ok(Level2 {
         c,
@@ -210,6 +191,7 @@ pub fn level2_on_grid(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::waves::scatter::RawCell;
 
     #[test]
     fn stored_weights_give_the_direct_sum() {
@@ -231,6 +213,43 @@ mod tests {
             let d = sea_state_probability(f, 60.0, 9.81, 3.0, 6.5, &fn_cr);
             let q = table.probability(60.0, 3.0, 6.5, f, &fn_cr).unwrap();
             assert!((q - d).abs() <= 1e-12 * d.max(1e-300), "{f}: {q} vs {d}");
+        }
+    }
+
+    #[test]
+    fn huge_scatter_weights_give_the_c_of_the_normalised_diagram() {
+        // The 1e308 reproduction: with a sum taken before scaling, weights of 1e308 made the
+        // total infinite, every W zero and C = 0, "pass".
+        let (r, s, _, _) = grid();
+        let fn_cr: Vec<Vec<f64>> = r
+            .iter()
+            .map(|ri| s.iter().map(|sj| 0.2 * ri.sqrt() + sj).collect())
+            .collect();
+        let seas = [(1.5, 6.5, 0.5), (3.5, 8.5, 0.3), (5.5, 9.5, 0.2)];
+        let c = |scale: f64| {
+            let d = Scatter::new(
+                "t",
+                seas.iter().map(|&(hs_m, tz_s, p)| RawCell {
+                    hs_m,
+                    tz_s,
+                    weight: p / 0.5 * scale,
+                }),
+            )
+            .unwrap();
+            level2_on_grid(0.35, 60.0, 9.81, &d, fn_cr.clone()).unwrap()
+        };
+        // Weights p/0.5 × scale: 1e308, 6e307 and 4e307 for scale 1e308 (plain sum 2e308 = ∞).
+        let one = c(0.5);
+        assert!(one.c > 0.0 && !one.pass, "{}", one.c);
+        for scale in [1e308, f64::MAX] {
+            let big = c(scale);
+            assert!(
+                (big.c - one.c).abs() <= 1e-12 * one.c,
+                "{} vs {}",
+                big.c,
+                one.c
+            );
+            assert_eq!(big.pass, one.pass);
         }
     }
 
@@ -290,33 +309,19 @@ mod tests {
         }
         assert!((wide / image - 1.0).abs() < 5e-3, "{wide} vs {image}");
         assert!(wide > 0.5 && wide < 1.0);
-        let always = level2(
-            1.0,
-            l,
-            g,
-            &[SeaCell {
-                hs,
-                tz,
+        let one = Scatter::new(
+            "t",
+            [RawCell {
+                hs_m: hs,
+                tz_s: tz,
                 weight: 1.0,
             }],
-            |_, _| Ok(0.0),
         )
         .unwrap();
+        let always = level2(1.0, l, g, &one, |_, _| Ok(0.0)).unwrap();
         assert!(always.c > 0.0 && always.c < wide);
-        let never = level2(
-            0.1,
-            l,
-            g,
-            &[SeaCell {
-                hs,
-                tz,
-                weight: 1.0,
-            }],
-            |_, _| Ok(0.5),
-        )
-        .unwrap();
+        let never = level2(0.1, l, g, &one, |_, _| Ok(0.5)).unwrap();
         assert_eq!(never.c, 0.0);
         assert!(never.pass && !always.pass || always.c <= R_SR);
-        assert!(level2(0.3, l, g, &[], |_, _| Ok(0.5)).is_err());
     }
 }

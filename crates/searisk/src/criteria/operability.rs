@@ -16,7 +16,7 @@ use crate::ship::Ship;
 use crate::statistics::{FrequencyGrid, SeaState, ShortTerm};
 use crate::waves::periods::dnv_tz_over_tp;
 use crate::waves::spectrum::Period;
-use crate::waves::{Spectrum, Spreading};
+use crate::waves::{Scatter, Spectrum, Spreading};
 
 /// Bracket of the search on H_s [m].
 pub const HS_BRACKET: (f64, f64) = (0.05, 20.0);
@@ -210,19 +210,9 @@ fn grid_of_limits(
     })
 }
 
-/// One cell of a wave scatter diagram.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ScatterCell {
-    /// Significant wave height [m] (class value).
-    pub hs: f64,
-    /// Zero up-crossing period [s] (class value).
-    pub tz: f64,
-    /// Probability of occurrence (any scale; normalised by the total).
-    pub probability: f64,
-}
-
 /// Percentage operability at each speed, as fractions 0–1: the probability that every criterion
-/// is met, over the scatter diagram and the heading distribution `heading_weights` (one weight
+/// is met, over the scatter diagram (validated and normalised by [`Scatter::new`]) and the
+/// heading distribution `heading_weights` (one weight
 /// per heading of `headings`, normalised here). For each distinct T_z the limiting H_s is found
 /// at fixed T_p = T_z/(T_z/T_p)(γ) (DNV-RP-C205), and a cell is operable when its H_s does not
 /// exceed it.
@@ -230,7 +220,7 @@ pub struct ScatterCell {
 pub fn percentage_operability(
     ship: &Ship,
     set: &CriteriaSet,
-    scatter: &[ScatterCell],
+    scatter: &Scatter,
     gamma: f64,
     spreading: Option<Spreading>,
     grid: &FrequencyGrid,
@@ -238,15 +228,6 @@ pub fn percentage_operability(
     headings: &[f64],
     heading_weights: &[f64],
 ) -> Result<Vec<f64>> {
-    let total_p: f64 = scatter.iter().map(|c| c.probability).sum();
-    require_in(
-        "scatter total probability",
-        total_p,
-        0.0,
-        f64::INFINITY,
-        true,
-        "",
-    )?;
     if heading_weights.len() != headings.len() {
         return Err(crate::Error::Inconsistent(format!(
             "{} heading weights for {} headings",
@@ -264,18 +245,6 @@ pub fn percentage_operability(
             "finite, ≥ 0",
         ));
     }
-    for (k, c) in scatter.iter().enumerate() {
-        require_in(&format!("scatter[{k}].hs_m"), c.hs, 0.0, 30.0, false, "m")?;
-        require_in(&format!("scatter[{k}].tz_s"), c.tz, 1.0, 30.0, false, "s")?;
-        require_in(
-            &format!("scatter[{k}].probability"),
-            c.probability,
-            0.0,
-            f64::INFINITY,
-            false,
-            "",
-        )?;
-    }
     let total_w: f64 = heading_weights.iter().sum();
     require_in(
         "heading weights (sum)",
@@ -285,11 +254,8 @@ pub fn percentage_operability(
         true,
         "",
     )?;
-    let mut tzs: Vec<f64> = scatter.iter().map(|c| c.tz).collect();
-    tzs.sort_by(f64::total_cmp);
-    tzs.dedup();
     let mut result = vec![0.0; speeds.len()];
-    for &tz in &tzs {
+    for tz in scatter.tz_classes() {
         let sea = SeaModel {
             period: PeriodRule::PeakPeriod(tz / dnv_tz_over_tp(gamma)),
             gamma,
@@ -306,7 +272,7 @@ pub fn percentage_operability(
                     .filter(|c| c.tz == tz && c.hs <= lim)
                     .map(|c| c.probability)
                     .sum();
-                *r += w / total_w * p / total_p;
+                *r += w / total_w * p;
             }
         }
     }

@@ -27,7 +27,6 @@ use std::collections::HashMap;
 use crate::broaching::events::Zone;
 use crate::broaching::sgisc::{weight, LocalWaveWeights};
 use crate::criteria::check::Plan;
-use crate::criteria::operability::ScatterCell;
 use crate::criteria::sets::CriteriaSet;
 use crate::error::{require_in, Error, Result};
 pub use crate::risk::bending::iacs_wave_moment;
@@ -41,7 +40,7 @@ use crate::statistics::short_term::Moments;
 use crate::statistics::{FrequencyGrid, SeaState, ShortTerm};
 use crate::waves::periods::dnv_tz_over_tp;
 use crate::waves::spectrum::Period;
-use crate::waves::{Spectrum, Spreading};
+use crate::waves::{Scatter, Spectrum, Spreading};
 use crate::Ship;
 
 /// The hazards of the report (§4.1).
@@ -73,8 +72,8 @@ pub struct Leg {
     pub name: String,
     /// Operating hours per year on this leg.
     pub hours_per_year: f64,
-    /// Wave climate (probabilities summing to 1).
-    pub scatter: Vec<ScatterCell>,
+    /// Wave climate (validated, probabilities summing to 1).
+    pub scatter: Scatter,
     /// Wave headings β [rad] (0 following, π head seas) with their weights (summing to 1).
     pub headings: Vec<(f64, f64)>,
     /// Nominal speeds [m/s] with their weights (summing to 1).
@@ -338,9 +337,7 @@ pub fn long_term(
                 .position(|s| (*s - v).abs() < 1e-9)
                 .unwrap_or(0)
         };
-        let mut tzs: Vec<f64> = leg.scatter.iter().map(|c| c.tz).collect();
-        tzs.sort_by(f64::total_cmp);
-        tzs.dedup();
+        let tzs = leg.scatter.tz_classes();
         let linear = ship.roll.quadratic_damping == 0.0;
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
         let sea_for = |tz: f64, hs: f64| -> Result<SeaState> {

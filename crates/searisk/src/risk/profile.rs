@@ -41,10 +41,9 @@ use std::collections::BTreeMap;
 
 use super::longterm::{Leg, LossOfControl, Policy};
 use super::matrix::Severity;
-use crate::criteria::operability::ScatterCell;
 use crate::error::{require_in, Error, Result};
 use crate::units::knots_to_ms;
-use crate::waves::Spreading;
+use crate::waves::{Scatter, Spreading};
 
 /// The `[profile]` table.
 #[derive(Debug, Clone, Deserialize)]
@@ -208,11 +207,9 @@ fn weights(field: &str, values: &[f64], weights: &[f64]) -> Result<Vec<f64>> {
 
 impl Profile {
     /// Parses and validates a profile; `scatter(name)` resolves a leg's `scatter` value (a file
-    /// relative to the profile, or `builtin:NAME`) to its cells.
-    pub fn from_toml(
-        text: &str,
-        mut scatter: impl FnMut(&str) -> Result<Vec<ScatterCell>>,
-    ) -> Result<Self> {
+    /// relative to the profile, or `builtin:NAME`, see [`crate::waves::scatter::builtin`]) to its
+    /// validated diagram.
+    pub fn from_toml(text: &str, mut scatter: impl FnMut(&str) -> Result<Scatter>) -> Result<Self> {
         let f: ProfileFile = toml::from_str(text).map_err(|e| Error::Parse(e.to_string()))?;
         let p = &f.profile;
         let policy = match p.policy.as_str() {
@@ -326,11 +323,10 @@ impl Profile {
                 require_in(&field("speeds_kn"), *v, 0.0, 100.0, true, "kn (0 to 100)")?;
                 speeds.push((knots_to_ms(*v), w));
             }
-            let cells = super::scatter::normalised(&scatter(&l.scatter)?)?;
             legs.push(Leg {
                 name: l.name.clone(),
                 hours_per_year: hours,
-                scatter: cells,
+                scatter: scatter(&l.scatter)?,
                 headings,
                 speeds,
             });

@@ -1,8 +1,11 @@
-//! Ocean waves: one-sided frequency spectra, directional spreading and period relations.
+//! Ocean waves: one-sided frequency spectra, directional spreading, period relations and wave
+//! scatter diagrams.
 
 pub mod periods;
+pub mod scatter;
 pub mod spectrum;
 pub mod spreading;
 
+pub use scatter::Scatter;
 pub use spectrum::Spectrum;
 pub use spreading::Spreading;
