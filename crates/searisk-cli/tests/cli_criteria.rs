@@ -389,7 +389,9 @@ fn sgisc_surf_riding_gives_both_levels() {
     assert_eq!(j["level2"]["pass"].as_bool().unwrap(), c <= 0.005);
     let grid = std::fs::read_to_string(dir.path().join("fn_cr.csv")).unwrap();
     assert_eq!(csv_rows(&grid).len(), 1 + 80 * 100);
-    // A slower service speed passes Level 1; without a scatter table Level 2 says why.
+    assert_eq!(j["level2"]["scatter"], sc.to_str().unwrap());
+    // A slower service speed passes Level 1; without --scatter Level 2 is evaluated on the
+    // IACS Rec. 34 North Atlantic table (MSC.1/Circ.1652), and the output says so.
     let o = searisk(&[
         "sgisc",
         "surf-riding",
@@ -402,8 +404,22 @@ fn sgisc_surf_riding_gives_both_levels() {
     ]);
     let j: serde_json::Value = serde_json::from_str(&out(&o).0).unwrap();
     assert_eq!(j["level1"]["vulnerable"], false);
+    assert_eq!(j["level2"]["scatter"], "builtin:iacs-north-atlantic");
+    assert!(j["level2"]["scatter_description"]
+        .as_str()
+        .unwrap()
+        .contains("IACS Rec. 34"));
+    let c = j["level2"]["c"].as_f64().unwrap();
+    assert!(c > 0.0 && c <= 0.005, "{c}");
+    assert_eq!(j["level2"]["pass"], true);
+    // The table says which scatter too.
+    let o = searisk(&["sgisc", "surf-riding", "--ship", &ship]);
+    let (s, e) = out(&o);
+    assert!(o.status.success(), "{e}");
     assert!(
-        j["level2"]["c"].is_null() && j["level2"]["note"].as_str().unwrap().contains("scatter")
+        s.lines()
+            .any(|l| l.starts_with("# Level 2 scatter: builtin:iacs-north-atlantic")),
+        "{s}"
     );
 }
 

@@ -10,7 +10,13 @@ use searisk::broaching::surf_riding::{
     level1_vulnerable, melnikov_threshold, surge_force_amplitude, surge_force_on_stations,
 };
 
+use searisk::waves::scatter::{builtin, builtin_description, Scatter};
+
 use crate::io::{header, write_atomic, Format, Table};
+
+/// The scatter diagram of Level 2 when `--scatter` is not given: the IACS Rec. 34 North Atlantic
+/// table, the one IMO MSC.1/Circ.1652 prescribes.
+pub const DEFAULT_SCATTER: &str = "iacs-north-atlantic";
 
 /// `searisk sgisc` subcommands.
 #[derive(Subcommand, Debug)]
@@ -29,8 +35,8 @@ pub struct SurfRidingArgs {
     /// Speed [kn]; default the ship file's service_speed_kn.
     #[arg(long, value_name = "V")]
     pub speed_kn: Option<f64>,
-    /// Scatter table CSV `hs_m,tz_s,probability` for Level 2 (the Circular's North Atlantic table
-    /// is not built in yet).
+    /// Scatter table CSV `hs_m,tz_s,probability` for Level 2 (default: the built-in IACS Rec. 34
+    /// North Atlantic table of MSC.1/Circ.1652, `searisk scatter --builtin iacs-north-atlantic`).
     #[arg(long, value_name = "FILE")]
     pub scatter: Option<PathBuf>,
     /// Output folder for fn_cr.csv (the critical Froude number on the Level 2 grid).
@@ -58,18 +64,19 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
     let l = ship.lpp;
     let froude = ship.froude(v);
     let vulnerable = level1_vulnerable(l, froude);
-    // Level 2 needs the hull, the surge model and a scatter table.
+    // Level 2 needs the hull, the surge model and a scatter table (the IACS North Atlantic
+    // table unless --scatter is given), read and validated before anything is computed.
+    let sea: Scatter = match &a.scatter {
+        Some(p) => crate::io::scatter::read_scatter(p)?,
+        None => builtin(DEFAULT_SCATTER)?.clone(),
+    };
+    let scatter_name = scatter_label(&sea);
     let mut reason = None;
     let mut result = None;
-    let sea = a
-        .scatter
-        .as_deref()
-        .map(crate::io::scatter::read_scatter)
-        .transpose()?;
-    match (&ship.hull, &ship.propulsion, &sea) {
-        (None, ..) => reason = Some("no [hull] table in the ship file".to_string()),
-        (_, None, _) => reason = Some("no [propulsion] table in the ship file".to_string()),
-        (Some(_), Some(model), scatter) => {
+    match (&ship.hull, &ship.propulsion) {
+        (None, _) => reason = Some("no [hull] table in the ship file".to_string()),
+        (_, None) => reason = Some("no [propulsion] table in the ship file".to_string()),
+        (Some(_), Some(model)) => {
             let hull = crate::commands::hull::load_hull(&ship, &a.ship)?;
             let stations = hull.station_data();
             let critical = |r: f64, s: f64| -> searisk::Result<f64> {
@@ -77,31 +84,21 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
                 let f = surge_force_on_stations(&stations, ship.rho, ship.g, lambda, s * lambda)?;
                 Ok(melnikov_threshold(model, f, lambda, l, ship.g)?.froude)
             };
-            if scatter.is_none() {
-                reason =
-                    Some("no scatter table: give --scatter FILE (hs_m,tz_s,probability)".into());
-            }
-            // The Fn_cr grid, computed when it is written or C needs it.
-            if a.out.is_some() || scatter.is_some() {
-                let fn_cr = critical_grid(critical)?;
-                if let Some(dir) = &a.out {
-                    let (rs, ss, _, _) = grid();
-                    let mut t =
-                        Table::new(header(&[]), &["lambda_over_l", "h_over_lambda", "fn_cr"]);
-                    for (i, r) in rs.iter().enumerate() {
-                        for (j, s) in ss.iter().enumerate() {
-                            t.rows
-                                .push(vec![(*r).into(), (*s).into(), fn_cr[i][j].into()]);
-                        }
+            let fn_cr = critical_grid(critical)?;
+            if let Some(dir) = &a.out {
+                let (rs, ss, _, _) = grid();
+                let mut t = Table::new(header(&[]), &["lambda_over_l", "h_over_lambda", "fn_cr"]);
+                for (i, r) in rs.iter().enumerate() {
+                    for (j, s) in ss.iter().enumerate() {
+                        t.rows
+                            .push(vec![(*r).into(), (*s).into(), fn_cr[i][j].into()]);
                     }
-                    std::fs::create_dir_all(dir)
-                        .with_context(|| format!("creating {}", dir.display()))?;
-                    write_atomic(&dir.join("fn_cr.csv"), t.csv()?.as_bytes())?;
                 }
-                if let Some(sea) = scatter {
-                    result = Some(level2_on_grid(froude, l, ship.g, sea, fn_cr)?);
-                }
+                std::fs::create_dir_all(dir)
+                    .with_context(|| format!("creating {}", dir.display()))?;
+                write_atomic(&dir.join("fn_cr.csv"), t.csv()?.as_bytes())?;
             }
+            result = Some(level2_on_grid(froude, l, ship.g, &sea, fn_cr)?);
         }
     }
     let json = serde_json::json!({
@@ -114,6 +111,8 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
             "pass": result.as_ref().map(|r| r.pass),
             "r_sr": R_SR,
             "evaluated": result.is_some(),
+            "scatter": sea.source(),
+            "scatter_description": scatter_name,
             "note": reason,
             "method": "Melnikov critical Fn (Sakai & Umeda) on r 1-3, s 0.03-0.15 cell mid-points; Longuet-Higgins weights, nu 0.425",
         },
@@ -122,10 +121,10 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
         return Ok(format!("{}\n", serde_json::to_string_pretty(&json)?));
     }
     let mut t = Table::new(
-        header(&[format!(
-            "ship: {}; IMO SGISC surf-riding/broaching",
-            ship.name
-        )]),
+        header(&[
+            format!("ship: {}; IMO SGISC surf-riding/broaching", ship.name),
+            format!("Level 2 scatter: {scatter_name}"),
+        ]),
         &["level", "quantity", "value", "verdict"],
     );
     t.rows.push(vec![
@@ -159,6 +158,18 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
         ]),
     }
     t.render(a.format)
+}
+
+/// The scatter diagram in words: a built-in's name and provenance, or the file.
+fn scatter_label(sea: &Scatter) -> String {
+    match sea
+        .source()
+        .strip_prefix("builtin:")
+        .and_then(|n| builtin_description(n).map(|d| (n, d)))
+    {
+        Some((n, d)) => format!("builtin:{n} ({d})"),
+        None => format!("{} (from --scatter)", sea.source()),
+    }
 }
 
 /// Lines for `assess`: Level 1 at the service speed and the Melnikov critical speeds in waves
@@ -201,8 +212,8 @@ pub fn assess_lines(ship: &searisk::Ship, ship_path: &std::path::Path) -> Result
         parts.join("; ")
     ));
     lines.push(
-        "  propulsion coefficients of the built-in ship are ESTIMATED; Level 2 C needs a scatter table: \
-         searisk sgisc surf-riding --scatter FILE"
+        "  propulsion coefficients of the built-in ship are ESTIMATED; Level 2 C on the IACS North \
+         Atlantic table: searisk sgisc surf-riding (--scatter FILE for another climate)"
             .into(),
     );
     Ok(lines)
