@@ -33,6 +33,7 @@ pub mod broaching;
 pub mod criteria;
 pub mod error;
 pub mod hull;
+pub mod human;
 pub(crate) mod numerics;
 pub mod risk;
 pub mod seakeeping;

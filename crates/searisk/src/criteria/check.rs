@@ -3,8 +3,8 @@
 
 use super::interruptions::tipping_rate_per_minute;
 use super::sets::{CriteriaSet, Measure, PointSelection};
-use super::sickness::{mean_absolute, msi_from_moments, msi_iso, msi_ohanlon_mccauley};
 use crate::error::{Error, Result};
+use crate::human::sickness::{mean_absolute, msi_from_moments, msi_iso, msi_ohanlon_mccauley};
 use crate::seakeeping::ResponseId;
 use crate::ship::Ship;
 use crate::statistics::events::{green_water, slamming, slamming_threshold_velocity};
@@ -150,7 +150,7 @@ impl Plan {
                     Measure::GreenWater => point
                         .and_then(|p| p.freeboard)
                         .map_or(0.0, |f| green_water(m, f).probability),
-                    Measure::Msi { hours } => msi_from_moments(m, hours, self.g),
+                    Measure::Msi { hours } => msi_from_moments(m.m0, m.m2, hours, self.g),
                     Measure::MsiIso { hours } => msi_iso(m.std(), hours * 3600.0),
                     Measure::MsiOhanlon => {
                         if m.m0 > 0.0 && m.m2 > 0.0 {

@@ -33,14 +33,16 @@ pub use crate::risk::bending::iacs_wave_moment;
 use crate::risk::bending::vbm_distribution;
 use crate::risk::cost::{delay_per_hour, fuel_change_per_distance};
 use crate::risk::loss_of_control::{coarse_grid, four_dof_zones};
-pub use crate::risk::loss_of_control::{surf_riding_grid, LossModels, LossOfControl};
+pub use crate::risk::loss_of_control::{surf_riding_grid, LossModels};
+use crate::risk::profile::candidates;
+pub use crate::risk::profile::{Leg, LossOfControl, Policy};
 use crate::seakeeping::{Quantity, ResponseId};
 use crate::statistics::events::{green_water, slamming, slamming_threshold_velocity};
 use crate::statistics::short_term::Moments;
 use crate::statistics::{FrequencyGrid, SeaState, ShortTerm};
 use crate::waves::periods::dnv_tz_over_tp;
 use crate::waves::spectrum::Period;
-use crate::waves::{Scatter, Spectrum, Spreading};
+use crate::waves::{Spectrum, Spreading};
 use crate::Ship;
 
 /// The hazards of the report (§4.1).
@@ -63,35 +65,6 @@ impl Hazard {
             Hazard::LossOfControl => "loss of control",
         }
     }
-}
-
-/// One route leg.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Leg {
-    /// Name.
-    pub name: String,
-    /// Operating hours per year on this leg.
-    pub hours_per_year: f64,
-    /// Wave climate (validated, probabilities summing to 1).
-    pub scatter: Scatter,
-    /// Wave headings β [rad] (0 following, π head seas) with their weights (summing to 1).
-    pub headings: Vec<(f64, f64)>,
-    /// Nominal speeds [m/s] with their weights (summing to 1).
-    pub speeds: Vec<(f64, f64)>,
-}
-
-/// The master's speed policy.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Policy {
-    /// Keep the nominal speed whatever the sea.
-    KeepSpeed,
-    /// Reduce speed in steps [m/s] down to a minimum [m/s] until the criteria set is met.
-    Reduce {
-        /// Step [m/s].
-        step: f64,
-        /// Lowest speed [m/s].
-        min_speed: f64,
-    },
 }
 
 /// Options of the integration.
@@ -141,22 +114,6 @@ pub struct LongTerm {
     pub vbm_design: f64,
     /// Wave cycles of VBM per year.
     pub vbm_cycles_per_year: f64,
-}
-
-/// Candidate speeds of a nominal speed under the policy, fastest first.
-pub(crate) fn candidates(v0: f64, policy: &Policy) -> Vec<f64> {
-    match policy {
-        Policy::KeepSpeed => vec![v0],
-        Policy::Reduce { step, min_speed } => {
-            let mut v = vec![v0];
-            let mut x = v0 - step;
-            while x >= *min_speed - 1e-9 && x > 0.0 {
-                v.push(x);
-                x -= step;
-            }
-            v
-        }
-    }
 }
 
 /// The (H_s, T_z) of every scatter cell of the legs.

@@ -4,24 +4,13 @@
 
 use std::collections::HashMap;
 
-use super::longterm::{candidates, Leg, Policy};
+use super::profile::{candidates, Leg, Policy};
 use crate::broaching::broach_map::{broach_map, BroachCase};
 use crate::broaching::events::Zone;
 use crate::broaching::four_dof::{RunOptions, Vessel};
 use crate::broaching::sgisc::LocalWaveWeights;
 use crate::error::Result;
 use crate::Ship;
-
-/// The loss-of-control models to include.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum LossOfControl {
-    /// None.
-    Off,
-    /// Surf-riding by the Melnikov threshold on the SGISC grid.
-    SurfRiding,
-    /// Surf-riding plus broaching and capsize from the 4-DOF model.
-    FourDof,
-}
 
 /// What the loss-of-control events need: the surf-riding threshold on the SGISC grid
 /// ([`surf_riding_grid`]) and, for broaching and capsize, the 4-DOF model.

@@ -39,11 +39,66 @@
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
-use super::longterm::{Leg, LossOfControl, Policy};
 use super::matrix::Severity;
 use crate::error::{require_in, Error, Result};
 use crate::units::knots_to_ms;
 use crate::waves::{Scatter, Spreading};
+
+/// One route leg.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Leg {
+    /// Name.
+    pub name: String,
+    /// Operating hours per year on this leg.
+    pub hours_per_year: f64,
+    /// Wave climate (validated, probabilities summing to 1).
+    pub scatter: Scatter,
+    /// Wave headings β [rad] (0 following, π head seas) with their weights (summing to 1).
+    pub headings: Vec<(f64, f64)>,
+    /// Nominal speeds [m/s] with their weights (summing to 1).
+    pub speeds: Vec<(f64, f64)>,
+}
+
+/// The master's speed policy.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Policy {
+    /// Keep the nominal speed whatever the sea.
+    KeepSpeed,
+    /// Reduce speed in steps [m/s] down to a minimum [m/s] until the criteria set is met.
+    Reduce {
+        /// Step [m/s].
+        step: f64,
+        /// Lowest speed [m/s].
+        min_speed: f64,
+    },
+}
+
+/// Candidate speeds of a nominal speed under the policy, fastest first.
+pub(crate) fn candidates(v0: f64, policy: &Policy) -> Vec<f64> {
+    match policy {
+        Policy::KeepSpeed => vec![v0],
+        Policy::Reduce { step, min_speed } => {
+            let mut v = vec![v0];
+            let mut x = v0 - step;
+            while x >= *min_speed - 1e-9 && x > 0.0 {
+                v.push(x);
+                x -= step;
+            }
+            v
+        }
+    }
+}
+
+/// The loss-of-control models to include.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LossOfControl {
+    /// None.
+    Off,
+    /// Surf-riding by the Melnikov threshold on the SGISC grid.
+    SurfRiding,
+    /// Surf-riding plus broaching and capsize from the 4-DOF model.
+    FourDof,
+}
 
 /// The `[profile]` table.
 #[derive(Debug, Clone, Deserialize)]

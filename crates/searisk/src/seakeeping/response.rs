@@ -12,7 +12,7 @@ use super::encounter::Kinematics;
 use super::points::{at_point, PointTransfer};
 use super::roll::RollModel;
 use super::vertical::{BoxHull, VerticalTransfer};
-use crate::criteria::Weighting;
+use crate::human::Weighting;
 use crate::ship::Ship;
 
 /// A response quantity. The names are fixed: users and other tools rely on them.

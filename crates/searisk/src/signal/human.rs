@@ -16,8 +16,8 @@
 
 use realfft::RealFftPlanner;
 
-use crate::criteria::Weighting;
 use crate::error::{require_positive, Error, Result};
+use crate::human::Weighting;
 
 /// Weights a record in the frequency domain.
 pub fn weight_frequency_domain(x: &[f64], fs: f64, w: Weighting) -> Result<Vec<f64>> {
@@ -176,7 +176,7 @@ pub fn exposure(aw: &[f64], fs: f64) -> Exposure {
         rms,
         vdv: (s4 * dt).powf(0.25),
         msdv,
-        msi: crate::criteria::sickness::msi_iso(rms, n as f64 * dt),
+        msi: crate::human::sickness::msi_iso(rms, n as f64 * dt),
         crest_factor: if rms > 0.0 { peak / rms } else { 0.0 },
         mtvv: (mtvv.max(0.0) / win as f64).sqrt(),
         duration: n as f64 * dt,

@@ -1,8 +1,8 @@
 //! The rows a designer reads: standard deviation, zero-crossing period, most probable largest,
 //! and slamming / green-water probabilities and rates, for each response.
 
-use crate::criteria::sickness::msi_from_moments;
 use crate::error::Result;
+use crate::human::sickness::msi_from_moments;
 use crate::seakeeping::bending::hog_sag_surrogate;
 use crate::seakeeping::{Quantity, ResponseId};
 use crate::ship::Ship;
@@ -121,7 +121,7 @@ pub fn summarize(
                 std: None,
                 tz: None,
                 mpm: None,
-                probability: Some(msi_from_moments(m, exposure / 3600.0, ship.g)),
+                probability: Some(msi_from_moments(m.m0, m.m2, exposure / 3600.0, ship.g)),
                 rate_per_hour: None,
             });
         }

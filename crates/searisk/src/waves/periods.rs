@@ -32,10 +32,25 @@ pub fn pm_tz_over_tp() -> f64 {
     1.0 / (1.25_f64.sqrt() * std::f64::consts::PI.sqrt()).sqrt()
 }
 
+/// Eq. (6.4): the coefficients F₁ and F₂ of the generalized JONSWAP as functions of γ.
+pub fn seed_f1_f2(gamma: f64) -> (f64, f64) {
+    if gamma <= 2.0 {
+        (0.24 * gamma + 0.76, -0.05 * gamma + 1.05)
+    } else if gamma <= 3.0 {
+        (0.22 * gamma + 0.80, -0.02 * gamma + 0.99)
+    } else if gamma <= 4.0 {
+        (0.20 * gamma + 0.86, -0.02 * gamma + 0.99)
+    } else if gamma <= 5.0 {
+        (0.20 * gamma + 0.86, -0.01 * gamma + 0.95)
+    } else {
+        (0.18 * gamma + 0.96, -0.01 * gamma + 0.95)
+    }
+}
+
 /// Peak period of the report's generalized JONSWAP (6.2): ω_p = 1/(0.206 F₂ T_S), so
 /// T_p = 2π · 0.206 · F₂ · T_S (docs/decisions.md#d-ws-1).
 pub fn seed_tp_over_ts(gamma: f64) -> f64 {
-    2.0 * std::f64::consts::PI * 0.206 * super::spectrum::seed_f1_f2(gamma).1
+    2.0 * std::f64::consts::PI * 0.206 * seed_f1_f2(gamma).1
 }
 
 #[cfg(test)]

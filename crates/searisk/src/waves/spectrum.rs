@@ -9,7 +9,7 @@
 
 use std::f64::consts::PI;
 
-use super::periods;
+use super::periods::{self, seed_f1_f2};
 use crate::error::{require_in, Error, Result};
 
 /// Which characteristic period a sea state is given by.
@@ -62,21 +62,6 @@ pub enum Spectrum {
         /// Peak period [s].
         tp: f64,
     },
-}
-
-/// Eq. (6.4): the coefficients F₁ and F₂ of the generalized JONSWAP as functions of γ.
-pub fn seed_f1_f2(gamma: f64) -> (f64, f64) {
-    if gamma <= 2.0 {
-        (0.24 * gamma + 0.76, -0.05 * gamma + 1.05)
-    } else if gamma <= 3.0 {
-        (0.22 * gamma + 0.80, -0.02 * gamma + 0.99)
-    } else if gamma <= 4.0 {
-        (0.20 * gamma + 0.86, -0.02 * gamma + 0.99)
-    } else if gamma <= 5.0 {
-        (0.20 * gamma + 0.86, -0.01 * gamma + 0.95)
-    } else {
-        (0.18 * gamma + 0.96, -0.01 * gamma + 0.95)
-    }
 }
 
 fn check_hs(hs: f64) -> Result<f64> {

@@ -15,8 +15,6 @@
 //! docs/decisions.md#d-cr-2).
 //! The fits were made for 0.083–0.7 Hz; outside that band they are extrapolations.
 
-use crate::statistics::Moments;
-
 /// Standard normal cumulative distribution Φ(z) = ½ erfc(−z/√2).
 pub fn normal_cdf(z: f64) -> f64 {
     0.5 * libm::erfc(-z / std::f64::consts::SQRT_2)
@@ -56,14 +54,15 @@ pub fn msi_iso(weighted_rms: f64, seconds: f64) -> f64 {
     (msdv / 3.0 / 100.0).min(1.0)
 }
 
-/// MSI for a Gaussian vertical acceleration with moments `m` [m²/s⁴, m²/s⁶] over `hours` of
-/// exposure, by McCauley et al. (1976) with ā = √(2/π)σ and f = √(m₂/m₀)/2π.
-pub fn msi_from_moments(m: &Moments, hours: f64, g: f64) -> f64 {
-    if m.m0 <= 0.0 || m.m2 <= 0.0 {
+/// MSI for a Gaussian vertical acceleration with spectral moments m₀ [m²/s⁴] and m₂ [m²/s⁶]
+/// over `hours` of exposure, by McCauley et al. (1976) with ā = √(2/π)σ, σ = √m₀, and
+/// f = √(m₂/m₀)/2π.
+pub fn msi_from_moments(m0: f64, m2: f64, hours: f64, g: f64) -> f64 {
+    if !(m0 > 0.0 && m2 > 0.0) {
         return 0.0;
     }
-    let f = (m.m2 / m.m0).sqrt() / (2.0 * std::f64::consts::PI);
-    msi_mccauley(mean_absolute(m.std()), f, hours * 60.0, g)
+    let f = (m2 / m0).sqrt() / (2.0 * std::f64::consts::PI);
+    msi_mccauley(mean_absolute(m0.sqrt()), f, hours * 60.0, g)
 }
 
 #[cfg(test)]
