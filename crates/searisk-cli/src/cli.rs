@@ -230,8 +230,8 @@ fn usage_error(e: clap::Error) -> ExitCode {
     use std::error::Error as _;
     let range = e.kind() == clap::error::ErrorKind::ValueValidation
         && e.source()
-            .and_then(|s| s.downcast_ref::<crate::inputs::ArgError>())
-            .is_some_and(|a| matches!(a, crate::inputs::ArgError::Range(_)));
+            .and_then(|s| s.downcast_ref::<crate::args::ArgError>())
+            .is_some_and(|a| matches!(a, crate::args::ArgError::Range(_)));
     let _ = e.print();
     if range {
         ExitCode::from(1)

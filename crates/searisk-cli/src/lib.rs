@@ -6,6 +6,7 @@
 //! Exit codes: 0 success; 1 bad input or a numerical failure (the message names the field, the
 //! value and the allowed range); 2 usage error (unknown option, malformed argument).
 
+pub mod args;
 pub mod cli;
 pub mod commands;
 pub mod inputs;

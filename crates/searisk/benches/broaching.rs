@@ -20,7 +20,7 @@ use searisk::Ship;
 fn benches(c: &mut Criterion) {
     let ship = Ship::from_toml(searisk::ship::SSC3_TOML).unwrap();
     let hull = ship.generated_hull().unwrap().unwrap();
-    let surge = ship.propulsion.unwrap();
+    let surge = ship.surge_model().unwrap().unwrap();
     let force = |lam: f64, h: f64| {
         searisk::broaching::surf_riding::surge_force_amplitude(&hull, ship.rho, ship.g, lam, h)
     };

@@ -36,103 +36,19 @@
 
 use serde::Deserialize;
 
-use crate::broaching::coefficients::{Manoeuvring, ManoeuvringSpec};
-use crate::broaching::propulsion::PropulsionSpec;
-use crate::broaching::steering::{Steering, SteeringSpec};
-use crate::broaching::surf_riding::SurgeModel;
 use crate::error::{require_in, require_positive, Error, Result};
 use crate::hull::generator::{generate, Particulars};
 use crate::hull::{Hull, SectionFamily};
-use crate::seakeeping::roll::{RollHull, RollModel, RollOptions, RollSpec};
 
 mod point;
+pub mod spec;
 use crate::units::{froude_number, knots_to_ms, GRAVITY, RHO_SEAWATER};
 use point::validate_points;
 pub use point::{Point, PointSpec};
-
-/// The `[ship]` table as written in the file (units in the key names).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ShipSpec {
-    /// Ship name, for headers.
-    pub name: String,
-    /// Length between perpendiculars L [m].
-    pub lpp_m: f64,
-    /// Maximum waterline breadth B₀ [m].
-    pub breadth_waterline_m: f64,
-    /// Draught T [m].
-    pub draught_m: f64,
-    /// Block coefficient C_B = ∇/(L B₀ T) [-].
-    pub block_coefficient: Option<f64>,
-    /// Displacement Δ [t].
-    pub displacement_t: Option<f64>,
-    /// Waterplane coefficient C_wp = A_wp/(L B₀) [-].
-    pub waterplane_coefficient: f64,
-    /// Height of the centre of gravity above the keel KG [m].
-    pub kg_m: f64,
-    /// Transverse metacentric height GM_T [m].
-    pub gm_t_m: f64,
-    /// Pitch radius of gyration k_yy [m].
-    pub radius_gyration_pitch_m: f64,
-    /// Roll radius of gyration k_xx [m].
-    pub radius_gyration_roll_m: f64,
-    /// Service speed [kn].
-    pub service_speed_kn: Option<f64>,
-    /// Maximum speed [kn].
-    pub max_speed_kn: Option<f64>,
-    /// Moulded breadth [m] (informative).
-    pub breadth_moulded_m: Option<f64>,
-    /// Depth to the upper deck [m] (informative).
-    pub depth_m: Option<f64>,
-    /// Longitudinal centre of gravity from amidships, forward positive [m] (informative).
-    pub lcg_m: Option<f64>,
-    /// Water density ρ [kg/m³]; default 1025.
-    pub water_density_kg_m3: Option<f64>,
-}
-
-/// Model options (`[model]` table, optional).
-#[derive(Debug, Clone, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ModelSpec {
-    /// Smith correction in eqs. (1.10) and (3.1): `"effective"` κ = exp(−k_e T) (default, as
-    /// printed in the report) or `"full"` κ = exp(−kT).
-    pub smith_factor: Option<SmithFactor>,
-}
-
-/// The whole ship file.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ShipFile {
-    /// Main particulars.
-    pub ship: ShipSpec,
-    /// Model options.
-    #[serde(default)]
-    pub model: ModelSpec,
-    /// Roll options (`[roll]` table, optional).
-    #[serde(default)]
-    pub roll: RollSpec,
-    /// Hull geometry for dynamic stability (`[hull]` table, optional).
-    pub hull: Option<HullSpec>,
-    /// Calm-water surge model for surf-riding (`[propulsion]`, optional).
-    pub propulsion: Option<PropulsionSpec>,
-    /// Manoeuvring coefficients for the broaching models (`[manoeuvring]`, optional).
-    pub manoeuvring: Option<ManoeuvringSpec>,
-    /// Steering and autopilot for the broaching models (`[steering]`, optional).
-    pub steering: Option<SteeringSpec>,
-    /// Named points.
-    #[serde(default)]
-    pub point: Vec<PointSpec>,
-}
-
-/// The `[hull]` table: exactly one of an offsets file and a generator.
-#[derive(Debug, Clone, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct HullSpec {
-    /// Offsets CSV (`x_m,z_m,y_m`), relative to the ship file's folder.
-    pub offsets_file: Option<String>,
-    /// Generator from the main particulars: `box`, `round-bilge`, `hard-chine` or `v`.
-    pub generator: Option<String>,
-}
+pub use spec::{
+    HullSpec, ManoeuvringSpec, ModelSpec, PropulsionSpec, RollOptions, RollSpec, ShipFile,
+    ShipSpec, SteeringSpec,
+};
 
 /// Where the hull geometry comes from.
 #[derive(Debug, Clone, PartialEq)]
@@ -144,7 +60,7 @@ pub enum HullSource {
 }
 
 /// Which Smith correction factor κ the vertical model uses (docs/decisions.md#d-cf-3, option).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum SmithFactor {
     /// κ = exp(−k_e T), k_e = |k cos β|: eq. (1.10) as printed (default).
@@ -201,12 +117,14 @@ pub struct Ship {
     pub roll: RollOptions,
     /// Hull geometry source (`[hull]`), if given.
     pub hull: Option<HullSource>,
-    /// Surge model (`[propulsion]`), if given.
-    pub propulsion: Option<SurgeModel>,
-    /// Manoeuvring coefficients (None: estimated from the main particulars).
-    pub manoeuvring: Option<Manoeuvring>,
-    /// Steering and autopilot (defaults: [`Steering::default_for`]).
-    pub steering: Steering,
+    /// The `[propulsion]` table as written, validated by the broaching models that use it
+    /// (`Ship::surge_model`).
+    pub propulsion_table: Option<PropulsionSpec>,
+    /// The `[manoeuvring]` table as written (`Ship::manoeuvring`; none: estimated from the
+    /// main particulars).
+    pub manoeuvring_table: Option<ManoeuvringSpec>,
+    /// The `[steering]` table as written (`Ship::steering`; none: defaults for the size).
+    pub steering_table: Option<SteeringSpec>,
     /// Named points.
     pub points: Vec<Point>,
 }
@@ -400,20 +318,9 @@ impl Ship {
             g,
             smith_factor: file.model.smith_factor.unwrap_or_default(),
             roll: RollOptions::from_spec(&file.roll, waterplane_coefficient * breadth / draught)?,
-            propulsion: file
-                .propulsion
-                .as_ref()
-                .map(|p| p.model(displacement))
-                .transpose()?,
-            manoeuvring: file
-                .manoeuvring
-                .as_ref()
-                .map(|m| m.validate(lpp))
-                .transpose()?,
-            steering: match &file.steering {
-                Some(st) => st.validate(lpp, draught)?,
-                None => Steering::default_for(lpp, draught),
-            },
+            propulsion_table: file.propulsion.clone(),
+            manoeuvring_table: file.manoeuvring.clone(),
+            steering_table: file.steering.clone(),
             hull: match &file.hull {
                 None => None,
                 Some(h) => Some(match (&h.offsets_file, &h.generator) {
@@ -436,25 +343,6 @@ impl Ship {
             },
             points,
         })
-    }
-
-    /// The closed-form roll model (docs/decisions.md#roll) of this ship with its `[roll]` options.
-    pub fn roll_model(&self) -> RollModel {
-        RollModel::new(
-            &RollHull {
-                length: self.lpp,
-                breadth_waterline: self.breadth,
-                draught: self.draught,
-                block_coefficient: self.block_coefficient,
-                waterplane_coefficient: self.waterplane_coefficient,
-                displacement: self.displacement,
-                gm_t: self.gm_t,
-                radius_gyration: self.radius_gyration_roll,
-                rho: self.rho,
-                g: self.g,
-            },
-            &self.roll,
-        )
     }
 
     /// The generated hull of a `[hull] generator = …` ship (offsets files are read by the

@@ -31,7 +31,7 @@ fn following_seas_reduce_to_the_surge_equation_and_its_melnikov_threshold() {
     let (r, s) = (1.25, 0.05);
     let lambda = r * ship.lpp;
     let f = surge_force_amplitude(&hull, ship.rho, ship.g, lambda, s * lambda).unwrap();
-    let surge = ship.propulsion.unwrap();
+    let surge = ship.surge_model().unwrap().unwrap();
     let mel = melnikov_threshold(&surge, f, lambda, ship.lpp, ship.g).unwrap();
     let case = v.prepare(lambda, s * lambda, 0.0).unwrap();
     let long = RunTiming::default();
@@ -174,7 +174,14 @@ fn naval_vessel_broaches_in_steep_quartering_seas_and_not_in_gentle_ones() {
     let hull = ship.generated_hull().unwrap().unwrap();
     let lambda = 1.5 * ship.lpp;
     let f = surge_force_amplitude(&hull, ship.rho, ship.g, lambda, 0.1 * lambda).unwrap();
-    let mel = melnikov_threshold(&ship.propulsion.unwrap(), f, lambda, ship.lpp, ship.g).unwrap();
+    let mel = melnikov_threshold(
+        &ship.surge_model().unwrap().unwrap(),
+        f,
+        lambda,
+        ship.lpp,
+        ship.g,
+    )
+    .unwrap();
     assert!(
         fb <= mel.froude + 0.02,
         "broaching from Fn {fb}, surf-riding from {} ({zones:?})",

@@ -14,12 +14,13 @@ use searisk::waves::spectrum::Period;
 use searisk::waves::{Spectrum, Spreading};
 use searisk::Ship;
 
+use crate::args::OmegaRange;
 use crate::cli::RollArgs;
 use crate::commands::common::{is, push_stat_rows, roll_header, sea_header};
 use crate::commands::operability::Study;
 use crate::commands::rao::{rao_cells, RAO_COLUMNS};
 use crate::commands::stats::STATS_COLUMNS;
-use crate::inputs::{self, OmegaRange};
+use crate::inputs::{self};
 use crate::io::{format_num, header, write_atomic, Cell, Table};
 use crate::plot::{self, Panel, Series};
 use crate::progress;

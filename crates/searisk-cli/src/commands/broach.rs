@@ -174,7 +174,7 @@ pub(crate) struct Loaded {
 /// Loads the ship, its hull and its broaching model.
 pub(crate) fn load(path: &std::path::Path) -> Result<Loaded> {
     let ship = crate::inputs::load_ship(path)?;
-    if ship.propulsion.is_none() {
+    if ship.propulsion_table.is_none() {
         bail!(
             "{}: the broaching models need a [propulsion] table (docs/ship-file.md)",
             path.display()
@@ -220,7 +220,7 @@ fn coefficient_source(l: &Loaded) -> String {
             .to_string()
     } else {
         l.ship
-            .manoeuvring
+            .manoeuvring_table
             .as_ref()
             .and_then(|m| m.source.clone())
             .unwrap_or_else(|| "from the ship file".into())

@@ -13,9 +13,9 @@ use searisk::broaching::surf_riding::{melnikov_threshold, surge_force_amplitude}
 use searisk::error::require_in;
 use searisk::ship::Ship;
 
+use crate::args::Linspace;
 use crate::commands::broach::{coefficient_note, load, wave, Loaded, ModelArgs};
 use crate::commands::common::zones_table;
-use crate::inputs::Linspace;
 use crate::io::{header, write_files, Format, Table};
 use crate::plot::{self, Series};
 use crate::progress;
@@ -231,7 +231,7 @@ fn map_svg(
 /// H/λ = 1/20 at 10°, 20° and 30° from dead astern, on a Fn grid of 0.05 and at the service
 /// speed. Nothing when the ship has no [hull] or [propulsion] (the SGISC lines say so).
 pub fn assess_lines(ship: &Ship, ship_path: &std::path::Path) -> Result<Vec<String>> {
-    if ship.hull.is_none() || ship.propulsion.is_none() {
+    if ship.hull.is_none() || ship.propulsion_table.is_none() {
         return Ok(Vec::new());
     }
     let hull = crate::commands::hull::load_hull(ship, ship_path)?;

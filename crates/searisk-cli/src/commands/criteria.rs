@@ -10,9 +10,10 @@ use searisk::statistics::quadrature::DEFAULT_INTERVALS;
 use searisk::statistics::{FrequencyGrid, ShortTerm};
 use searisk::Ship;
 
+use crate::args::OmegaRange;
 use crate::cli::{RollArgs, SeaArgs};
 use crate::commands::common::{point_name, roll_header, sea_header};
-use crate::inputs::{self, OmegaRange};
+use crate::inputs::{self};
 use crate::io::{header, Format, Table};
 
 /// Arguments of `searisk criteria`.

@@ -14,9 +14,10 @@ use searisk::statistics::quadrature::DEFAULT_INTERVALS;
 use searisk::statistics::FrequencyGrid;
 use searisk::Ship;
 
+use crate::args::OmegaRange;
 use crate::cli::RollArgs;
 use crate::commands::common::roll_header;
-use crate::inputs::{self, OmegaRange};
+use crate::inputs::{self};
 use crate::io::scatter::read_scatter;
 use crate::io::{format_num, header, write_atomic, Format, Table};
 use crate::plot::{self, Series};

@@ -1,9 +1,9 @@
 //! `searisk rao`: transfer functions per metre of wave amplitude at one speed and heading.
 
+use crate::args::OmegaSteps;
 use crate::cli::ConditionArgs;
 use crate::commands::common::{point_name, roll_header};
 use crate::inputs;
-use crate::inputs::OmegaSteps;
 use crate::io::Format;
 use crate::io::{header, Cell, Table};
 use anyhow::{ensure, Result};

@@ -89,7 +89,7 @@ pub fn evaluate_with(
     weights: Option<&LocalWaveWeights>,
 ) -> Result<(LongTerm, RiskReport, f64)> {
     let set = crate::inputs::criteria_set(&profile.criteria, ship.lpp)?;
-    let hull = match (&ship.hull, &ship.propulsion, profile.loss_of_control) {
+    let hull = match (&ship.hull, &ship.propulsion_table, profile.loss_of_control) {
         (_, _, LossOfControl::Off) | (None, ..) | (_, None, _) => None,
         _ => Some(crate::commands::hull::load_hull(
             ship,

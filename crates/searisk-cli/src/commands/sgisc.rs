@@ -73,7 +73,7 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
     let scatter_name = scatter_label(&sea);
     let mut reason = None;
     let mut result = None;
-    match (&ship.hull, &ship.propulsion) {
+    match (&ship.hull, &ship.surge_model()?) {
         (None, _) => reason = Some("no [hull] table in the ship file".to_string()),
         (_, None) => reason = Some("no [propulsion] table in the ship file".to_string()),
         (Some(_), Some(model)) => {
@@ -191,7 +191,7 @@ pub fn assess_lines(ship: &searisk::Ship, ship_path: &std::path::Path) -> Result
             "not vulnerable"
         }
     ));
-    let (Some(model), Some(_)) = (&ship.propulsion, &ship.hull) else {
+    let (Some(model), Some(_)) = (&ship.surge_model()?, &ship.hull) else {
         lines.push("  Level 2 needs [hull] and [propulsion] in the ship file".into());
         return Ok(lines);
     };

@@ -3,7 +3,7 @@
 use crate::inputs;
 use crate::io::Format;
 use crate::io::{header, Cell, Table};
-use anyhow::Result;
+use anyhow::{Context, Result};
 use clap::Args;
 use searisk::statistics::events::slamming_threshold_velocity;
 use searisk::units::ms_to_knots;
@@ -22,6 +22,9 @@ pub struct ShipArgs {
 /// `searisk ship FILE`.
 pub fn run(a: &ShipArgs) -> Result<String> {
     let s = inputs::load_ship(&a.file)?;
+    // `ship` checks every table, also those only the dynamic-stability commands use.
+    s.check_dynamic_stability_tables()
+        .with_context(|| format!("in ship file {}", a.file.display()))?;
     let mut t = Table::new(
         header(&[format!("ship: {} (file {})", s.name, a.file.display())]),
         &["item", "value", "unit", "note"],

@@ -1,23 +1,12 @@
 //! `searisk spectrum`: a wave spectrum S(ω) on a frequency grid.
 
+use crate::args::{OmegaSteps, SpectrumKind};
 use crate::cli::PeriodArgs;
 use crate::inputs;
-use crate::inputs::OmegaSteps;
 use crate::io::Format;
 use crate::io::{header, Table};
 use anyhow::Result;
 use clap::Args;
-
-/// Spectrum families.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum SpectrumKind {
-    /// The report's generalized JONSWAP, eqs. (6.2)–(6.5), in (Hs, Ts, γ).
-    JonswapSeed,
-    /// DNV-RP-C205 JONSWAP in (Hs, Tp, γ).
-    Jonswap,
-    /// Two-parameter Pierson–Moskowitz (ITTC), exactly normalised.
-    Pm,
-}
 
 /// Arguments of `searisk spectrum`.
 #[derive(Args, Debug)]

@@ -1,9 +1,9 @@
 //! `searisk stats`: short-term statistics in one sea state.
 
+use crate::args::OmegaRange;
 use crate::cli::{ConditionArgs, SeaArgs};
 use crate::commands::common::{push_stat_rows, roll_header, sea_header, MSI_NOTE};
 use crate::inputs;
-use crate::inputs::OmegaRange;
 use crate::io::Format;
 use crate::io::{header, Table};
 use anyhow::Result;

@@ -9,8 +9,8 @@ use clap::Args;
 use searisk::broaching::surf_riding::{melnikov_threshold, surge_force_amplitude};
 use searisk::broaching::surge_map::{surf_riding_map, MapCase, RunTiming, Zone};
 
+use crate::args::Linspace;
 use crate::commands::common::zones_table;
-use crate::inputs::Linspace;
 use crate::io::{write_files, Format};
 use crate::plot::{self, Series};
 use crate::progress;
@@ -38,7 +38,7 @@ pub struct SurfMapArgs {
 /// `searisk surf-riding-map`.
 pub fn run(a: &SurfMapArgs) -> Result<String> {
     let ship = crate::inputs::load_ship(&a.ship)?;
-    let Some(model) = ship.propulsion else {
+    let Some(model) = ship.surge_model()? else {
         bail!(
             "{}: the map needs a [propulsion] table (docs/ship-file.md)",
             a.ship.display()

@@ -12,9 +12,10 @@ use searisk::statistics::quadrature::DEFAULT_INTERVALS;
 use searisk::statistics::FrequencyGrid;
 use searisk::Ship;
 
+use crate::args::OmegaRange;
 use crate::cli::RecordArgs;
 use crate::cli::RollArgs;
-use crate::inputs::{self, OmegaRange};
+use crate::inputs::{self};
 use crate::io::records::Record;
 
 /// The response a channel name stands for: a quantity name (`heave`, `pitch`, `roll`, …) or

@@ -28,10 +28,10 @@
 //! coefficients, [`estimate`] supplies them (Clarke, Gedling & Hine 1983 for sway and yaw; the
 //! closed-form roll model for roll).
 
-use serde::Deserialize;
 use std::collections::BTreeMap;
 
 use crate::error::{require_in, Error, Result};
+pub use crate::ship::spec::ManoeuvringSpec;
 
 /// Which equation a force or moment belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -232,21 +232,6 @@ fn parse_product(mut s: &str) -> Option<Vec<Factor>> {
         }
     }
     (!out.is_empty()).then_some(out)
-}
-
-/// The `[manoeuvring]` table as written.
-#[derive(Debug, Clone, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ManoeuvringSpec {
-    /// Where the coefficients come from (free text, echoed in outputs).
-    pub source: Option<String>,
-    /// x of the coefficients' origin O from amidships [m].
-    pub origin_x_m: Option<f64>,
-    /// Yaw radius of gyration about the vertical through G [m].
-    pub radius_gyration_yaw_m: Option<f64>,
-    /// Named coefficients (none: the estimate from main particulars).
-    #[serde(default)]
-    pub coefficients: BTreeMap<String, f64>,
 }
 
 /// The validated `[manoeuvring]` table.

@@ -119,12 +119,13 @@ pub struct Vessel {
 impl Vessel {
     /// The ship's broaching model with its hull; needs `[propulsion]`.
     pub fn new(ship: &Ship, hull: &Hull) -> Result<Self> {
-        let surge = ship.propulsion.ok_or_else(|| Error::Missing {
+        let surge = ship.surge_model()?.ok_or_else(|| Error::Missing {
             field: "[propulsion]".into(),
             hint: "the broaching models need the calm-water thrust and resistance".into(),
         })?;
         let m = ship.displacement;
-        let man = ship.manoeuvring.as_ref();
+        let manoeuvring = ship.manoeuvring()?;
+        let man = manoeuvring.as_ref();
         let origin_x = man
             .and_then(|m| m.origin_x)
             .unwrap_or(ship.lcg.unwrap_or(0.0));
@@ -206,7 +207,7 @@ impl Vessel {
             origin_x,
             coefficients,
             estimated,
-            steering: ship.steering,
+            steering: ship.steering()?,
             vanishing_angle: vanishing,
             gm_hull,
             inverse,

@@ -13,26 +13,9 @@
 //! For a waterjet, fit the same quadratic to the jet's thrust–speed map at constant impeller
 //! speed (docs/decisions.md#d-br-3); the threshold algebra is unchanged.
 
-use serde::Deserialize;
-
 use super::surf_riding::{SurgeModel, Thrust};
 use crate::error::{require_in, Error, Result};
-
-/// The `[propulsion]` table as written.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PropulsionSpec {
-    /// τ₀ [N·s²].
-    pub thrust_tau0: f64,
-    /// τ₁ [N·s²/m].
-    pub thrust_tau1: f64,
-    /// τ₂ [N·s²/m²].
-    pub thrust_tau2: f64,
-    /// r₁…r₅ (one to five values).
-    pub resistance_coefficients: Vec<f64>,
-    /// m_x/m.
-    pub added_mass_fraction: Option<f64>,
-}
+pub use crate::ship::spec::PropulsionSpec;
 
 impl PropulsionSpec {
     /// The surge model for a ship of displacement Δ [kg]; errors name the key.

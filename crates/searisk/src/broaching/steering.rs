@@ -27,9 +27,8 @@
 //! The wave's orbital velocity changes u_s (Hashimoto et al. 2004, docs/decisions.md#d-br-12): on
 //! a crest it runs with the ship and weakens the steering.
 
-use serde::Deserialize;
-
 use crate::error::{require_in, Error, Result};
+pub use crate::ship::spec::SteeringSpec;
 
 /// What produces the steering force.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -104,32 +103,6 @@ impl Steering {
             }
         }
     }
-}
-
-/// The `[steering]` table as written.
-#[derive(Debug, Clone, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SteeringSpec {
-    /// `waterjet` or `rudder`.
-    pub kind: Option<String>,
-    /// x from amidships [m].
-    pub x_m: Option<f64>,
-    /// z from the calm waterline [m].
-    pub z_m: Option<f64>,
-    /// δ_max [deg].
-    pub max_angle_deg: Option<f64>,
-    /// Rate limit [deg/s].
-    pub max_rate_deg_s: Option<f64>,
-    /// Rudder area [m²].
-    pub rudder_area_m2: Option<f64>,
-    /// Rudder lift slope [1/rad].
-    pub lift_slope_per_rad: Option<f64>,
-    /// G_R.
-    pub gain: Option<f64>,
-    /// T_D [s].
-    pub derivative_time_s: Option<f64>,
-    /// T_E [s].
-    pub time_constant_s: Option<f64>,
 }
 
 impl SteeringSpec {

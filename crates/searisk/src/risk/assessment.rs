@@ -18,6 +18,7 @@
 use super::cost::{annuity, structural_weight};
 use super::longterm::{EventEstimate, LongTerm};
 use super::matrix::{frequency_index, Band, Severity};
+pub use super::profile::kind;
 use super::profile::Profile;
 use crate::error::Result;
 use crate::Ship;
@@ -69,22 +70,6 @@ pub struct RiskReport {
     pub rows: Vec<RiskRow>,
     /// Costs.
     pub costs: CostBreakdown,
-}
-
-/// The kinds of event the long-term sums produce; `[consequences]` keys must start with one.
-pub const EVENT_KINDS: [&str; 7] = [
-    "criterion",
-    "slamming",
-    "green_water",
-    "vbm_exceedance",
-    "surf_riding",
-    "broaching",
-    "capsize",
-];
-
-/// The kind of an event name: the part before `:` or `@`.
-pub fn kind(name: &str) -> &str {
-    name.split([':', '@']).next().unwrap_or(name)
 }
 
 fn default_severity(kind: &str) -> Severity {

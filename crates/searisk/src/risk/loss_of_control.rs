@@ -26,7 +26,7 @@ pub struct LossModels<'a> {
 
 /// Fn_cr(r_i, s_j) of the ship's surge model on the SGISC Level 2 grid, from its hull.
 pub fn surf_riding_grid(ship: &Ship, hull: &crate::hull::Hull) -> Result<Option<Vec<Vec<f64>>>> {
-    let Some(surge) = &ship.propulsion else {
+    let Some(surge) = &ship.surge_model()? else {
         return Ok(None);
     };
     let stations = hull.station_data();

@@ -44,6 +44,22 @@ use crate::error::{require_in, Error, Result};
 use crate::units::knots_to_ms;
 use crate::waves::{Scatter, Spreading};
 
+/// The kinds of event the long-term sums produce; `[consequences]` keys must start with one.
+pub const EVENT_KINDS: [&str; 7] = [
+    "criterion",
+    "slamming",
+    "green_water",
+    "vbm_exceedance",
+    "surf_riding",
+    "broaching",
+    "capsize",
+];
+
+/// The kind of an event name: the part before `:` or `@`.
+pub fn kind(name: &str) -> &str {
+    name.split([':', '@']).next().unwrap_or(name)
+}
+
 /// One route leg.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Leg {
@@ -398,14 +414,14 @@ impl Profile {
             "h (at most 8760)",
         )?;
         for (name, c) in &f.consequences {
-            let kind = super::assessment::kind(name);
-            if !super::assessment::EVENT_KINDS.contains(&kind) {
+            let kind = kind(name);
+            if !EVENT_KINDS.contains(&kind) {
                 return Err(Error::Invalid {
                     field: format!("consequences.{name}"),
                     value: name.escape_debug().to_string(),
                     allowed: format!(
                         "an event kind ({}) or an event name that starts with one (`slamming@FP`)",
-                        super::assessment::EVENT_KINDS.join(", ")
+                        EVENT_KINDS.join(", ")
                     ),
                 });
             }

@@ -15,103 +15,11 @@
 //! any nonlinearity of the restoring moment.
 
 use num_complex::Complex64;
-use serde::Deserialize;
 
 use super::encounter::Kinematics;
-use crate::error::{require_in, require_positive, Error, Result};
 use crate::numerics::sinc;
-
-/// Validity range of the b₄₄ fit in B/T with B = C_wp·B₀ (R7, docs/decisions.md#d-ro-4).
-pub const FIT_BT_RANGE: (f64, f64) = (3.0, 6.0);
-
-/// Default viscous roll damping as a fraction μ of critical.
-///
-/// **Decision:** 0.05. The report gives no number; roll-decay tests on conventional hulls without
-/// active stabilisers give total equivalent damping ratios of about 0.05–0.10 (the Ikeda-type
-/// component build-ups of ITTC Recommended Procedure 7.5-02-07-04.5 land in that band), so 0.05
-/// is the cautious low end. Users with decay tests should give their own value.
-pub const DEFAULT_DAMPING_FRACTION: f64 = 0.05;
-
-/// The `[roll]` table of the ship file (all keys optional).
-#[derive(Debug, Clone, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RollSpec {
-    /// Natural roll period T_N [s]; replaces the A₄₄ fit (R4 option).
-    pub natural_period_s: Option<f64>,
-    /// Viscous damping as a fraction μ of critical (R9).
-    pub damping_fraction: Option<f64>,
-    /// Quadratic roll damping B₂ [kN·m·s²/rad²] in B₂φ̇|φ̇|, linearised per sea state.
-    pub quadratic_damping_kn_m_s2: Option<f64>,
-}
-
-/// Validated roll options (SI).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RollOptions {
-    /// Natural roll period [s], if given.
-    pub natural_period: Option<f64>,
-    /// Viscous damping fraction μ of critical [-].
-    pub damping_fraction: f64,
-    /// Whether μ was given by the user (required outside the fit's B/T range).
-    pub damping_given: bool,
-    /// Quadratic damping B₂ [N·m·s²/rad²].
-    pub quadratic_damping: f64,
-}
-
-impl RollOptions {
-    /// Validates the `[roll]` table; `bt` is C_wp·B₀/T, checked against [`FIT_BT_RANGE`].
-    pub fn from_spec(spec: &RollSpec, bt: f64) -> Result<Self> {
-        let natural_period = spec
-            .natural_period_s
-            .map(|t| require_in("roll.natural_period_s", t, 1.0, 60.0, false, "s"))
-            .transpose()?;
-        let damping_fraction = spec
-            .damping_fraction
-            .map(|m| require_in("roll.damping_fraction", m, 0.0, 1.0, false, "of critical"))
-            .transpose()?;
-        let quadratic_damping = spec
-            .quadratic_damping_kn_m_s2
-            .map(|b| {
-                if b == 0.0 {
-                    Ok(0.0)
-                } else {
-                    require_positive("roll.quadratic_damping_kn_m_s2", b, "kN·m·s²")
-                }
-            })
-            .transpose()?
-            .unwrap_or(0.0)
-            * 1000.0;
-        let (lo, hi) = FIT_BT_RANGE;
-        let in_range = (lo..=hi).contains(&bt);
-        if !in_range && damping_fraction.is_none() && quadratic_damping == 0.0 {
-            return Err(Error::OutOfRange {
-                field: "C_wp·B₀/T (roll damping fit)".into(),
-                value: format!("{bt:.3}"),
-                allowed: format!(
-                    "{lo} to {hi} for the Frank close-fit b₄₄ (docs/decisions.md#d-ro-4); \
-                     outside it give [roll] damping_fraction (or quadratic_damping_kn_m_s2) \
-                     in the ship file"
-                ),
-            });
-        }
-        Ok(RollOptions {
-            natural_period,
-            damping_fraction: damping_fraction.unwrap_or(DEFAULT_DAMPING_FRACTION),
-            damping_given: damping_fraction.is_some(),
-            quadratic_damping,
-        })
-    }
-}
-
-impl Default for RollOptions {
-    fn default() -> Self {
-        RollOptions {
-            natural_period: None,
-            damping_fraction: DEFAULT_DAMPING_FRACTION,
-            damping_given: false,
-            quadratic_damping: 0.0,
-        }
-    }
-}
+pub use crate::ship::spec::{RollOptions, RollSpec, DEFAULT_DAMPING_FRACTION, FIT_BT_RANGE};
+use crate::ship::Ship;
 
 /// The inputs of the roll model, in SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -288,6 +196,27 @@ impl RollModel {
             we * self.damping(we, extra),
         );
         f / d
+    }
+}
+
+impl Ship {
+    /// The closed-form roll model (docs/decisions.md#roll) of this ship with its `[roll]` options.
+    pub fn roll_model(&self) -> RollModel {
+        RollModel::new(
+            &RollHull {
+                length: self.lpp,
+                breadth_waterline: self.breadth,
+                draught: self.draught,
+                block_coefficient: self.block_coefficient,
+                waterplane_coefficient: self.waterplane_coefficient,
+                displacement: self.displacement,
+                gm_t: self.gm_t,
+                radius_gyration: self.radius_gyration_roll,
+                rho: self.rho,
+                g: self.g,
+            },
+            &self.roll,
+        )
     }
 }
 

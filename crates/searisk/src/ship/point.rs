@@ -6,7 +6,7 @@ use serde::Deserialize;
 use crate::error::{require_in, require_positive, Error, Result};
 
 /// A `[[point]]` entry as written in the file.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PointSpec {
     /// Name used on the command line (`--point NAME`) and in outputs.
