@@ -1,7 +1,7 @@
 //! The library's error type: every message names the input field, the value and the allowed range.
 
 /// Errors returned by searisk's library functions.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error, serde::Serialize)]
 #[non_exhaustive]
 pub enum Error {
     /// A numeric input is outside its allowed range (or is NaN or infinite).

@@ -51,7 +51,7 @@ pub use spec::{
 };
 
 /// Where the hull geometry comes from.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub enum HullSource {
     /// An offsets file (path as written, relative to the ship file).
     Offsets(String),
@@ -72,7 +72,7 @@ pub enum SmithFactor {
 
 /// Validated ship particulars, in SI units. Construct with [`Ship::from_toml`] or
 /// [`Ship::from_file`]; every field has passed its range check.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Ship {
     /// Name.
     pub name: String,

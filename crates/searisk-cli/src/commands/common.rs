@@ -18,10 +18,10 @@ pub fn point_name(ship: &Ship, point: Option<usize>) -> String {
 pub fn sea_header(sea: &SeaState, grid: &FrequencyGrid, hours: f64) -> Vec<String> {
     let (lo, hi) = grid.range();
     vec![
-        format!("sea: {}", sea.spectrum.describe()),
-        match sea.spreading {
+        format!("sea: {}", sea.spectrum().describe()),
+        match sea.spreading() {
             None => "long-crested".to_string(),
-            Some(s) => format!("short-crested: cos^{} spreading over {} directions (weights sum to 1)", s.n(), sea.directions),
+            Some(s) => format!("short-crested: cos^{} spreading over {} directions (weights sum to 1)", s.n(), sea.directions()),
         },
         format!(
             "omega range {lo}:{hi} rad/s ({} Simpson intervals); relative velocity and slamming depend on the upper limit",

@@ -97,7 +97,7 @@ pub fn run(a: &CompareArgs) -> Result<String> {
     let spectrum = Spectrum::jonswap(hs, Period::Peak(tp), a.trial.gamma).context("sea state")?;
     let sea = SeaState::new(spectrum, inputs::spreading(a.trial.spreading_n)?);
     let mut extra = a.trial.prep.describe(&m.record);
-    extra.push(format!("sea: {} ({source})", sea.spectrum.describe()));
+    extra.push(format!("sea: {} ({source})", sea.spectrum().describe()));
     extra.extend(m.excluded_note());
     if a.calibrate_roll {
         let Some(roll) = m

@@ -180,6 +180,38 @@ fn num(v: Option<u8>) -> Cell {
     v.map_or(Cell::Empty, |x| (x as f64).into())
 }
 
+/// The JSON of `searisk risk`: the library's derived serialisations of the risk rows
+/// (`RiskRow`: name, hazard, per_hour, per_year, severity, frequency_index, severity_index,
+/// risk_index, band, risk_equivalent_fatalities_per_year, cost_per_event, cost_per_year) and of
+/// the costs (`CostBreakdown`), so the keys are those of the library types wherever they appear.
+#[derive(serde::Serialize)]
+struct RiskJson<'a> {
+    ship: &'a str,
+    profile: &'a str,
+    hours_per_year: f64,
+    events: &'a [searisk::risk::assessment::RiskRow],
+    costs: &'a searisk::risk::assessment::CostBreakdown,
+    speed_reduction: SpeedReduction,
+    vbm: VbmJson,
+}
+
+/// Speed reduction of the policy over the profile.
+#[derive(serde::Serialize)]
+struct SpeedReduction {
+    reduced_share: f64,
+    delay_hours_per_year: f64,
+    fuel_change: f64,
+}
+
+/// The bending-moment summary.
+#[derive(serde::Serialize)]
+struct VbmJson {
+    limit_n_m: f64,
+    #[serde(rename = "design_1e-8_n_m")]
+    design_n_m: f64,
+    cycles_per_year: f64,
+}
+
 /// `searisk risk`.
 pub fn run(a: &RiskArgs) -> Result<String> {
     let ship = crate::inputs::load_ship_or_builtin(a.ship.as_deref(), None)?;
@@ -189,51 +221,23 @@ pub fn run(a: &RiskArgs) -> Result<String> {
         load_profile(&text, dir).with_context(|| format!("in profile {}", a.profile.display()))?;
     let (lt, report, vbm_limit) = evaluate(&ship, a.ship.as_deref(), &profile)?;
     if a.format == Format::Json {
-        let events: Vec<serde_json::Value> = report
-            .rows
-            .iter()
-            .map(|r| {
-                serde_json::json!({
-                    "name": r.event.name,
-                    "hazard": r.event.hazard.name(),
-                    "per_hour": r.event.per_hour,
-                    "per_year": r.event.per_year,
-                    "severity": r.severity.name(),
-                    "frequency_index": r.frequency_index,
-                    "severity_index": r.severity.index(),
-                    "risk_index": r.risk_index,
-                    "band": r.band.map(|b| b.name()),
-                    "risk_equivalent_fatalities_per_year": r.risk,
-                    "cost_per_year": r.cost_per_year,
-                })
-            })
-            .collect();
-        let c = &report.costs;
-        let j = serde_json::json!({
-            "ship": ship.name,
-            "profile": profile.name,
-            "hours_per_year": lt.hours_per_year,
-            "events": events,
-            "costs": {
-                "events_per_year": c.events,
-                "delay_per_year": c.delay,
-                "fuel_per_year": c.fuel,
-                "building_per_year": c.building,
-                "building_capital": c.building_capital,
-                "structural_weight_t": c.structural_weight_t,
-                "total_per_year": c.total_per_year,
+        let j = RiskJson {
+            ship: &ship.name,
+            profile: &profile.name,
+            hours_per_year: lt.hours_per_year,
+            events: &report.rows,
+            costs: &report.costs,
+            speed_reduction: SpeedReduction {
+                reduced_share: lt.reduced_share,
+                delay_hours_per_year: lt.delay_hours_per_year,
+                fuel_change: lt.fuel_change,
             },
-            "speed_reduction": {
-                "reduced_share": lt.reduced_share,
-                "delay_hours_per_year": lt.delay_hours_per_year,
-                "fuel_change": lt.fuel_change,
+            vbm: VbmJson {
+                limit_n_m: vbm_limit,
+                design_n_m: lt.vbm_design,
+                cycles_per_year: lt.vbm_cycles_per_year,
             },
-            "vbm": {
-                "limit_n_m": vbm_limit,
-                "design_1e-8_n_m": lt.vbm_design,
-                "cycles_per_year": lt.vbm_cycles_per_year,
-            },
-        });
+        };
         return Ok(format!("{}\n", serde_json::to_string_pretty(&j)?));
     }
     let extra = [

@@ -120,7 +120,7 @@ pub fn run(a: &SimulateArgs) -> Result<String> {
         crate::io::table::escape_control(&ship.name),
         a.speed_kn,
         a.heading_deg,
-        sea.spectrum.describe(),
+        sea.spectrum().describe(),
         a.seed
     );
     text += &cols.join(",");

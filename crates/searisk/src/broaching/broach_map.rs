@@ -11,7 +11,7 @@ use super::four_dof::{simulate, Outcome, RunOptions, Vessel, WaveCase};
 use crate::error::Result;
 
 /// One case of a broach map.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct BroachCase {
     /// H/λ.
     pub steepness: f64,

@@ -291,7 +291,7 @@ impl ManoeuvringSpec {
 }
 
 /// Main particulars the estimate needs.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct EstimateInput {
     /// L [m].
     pub length: f64,

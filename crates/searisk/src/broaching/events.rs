@@ -12,7 +12,7 @@
 //! - **none:** otherwise.
 
 /// The zone of a run, in increasing severity.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
 pub enum Zone {
     /// Overtaken by the waves (or overtaking them), course kept.
     None,
@@ -40,7 +40,7 @@ impl Zone {
 }
 
 /// Event thresholds.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Thresholds {
     /// Heading deviation [rad] beyond which a saturated steering means broaching (default 20°,
     /// the middle of the 15°–30° in use).

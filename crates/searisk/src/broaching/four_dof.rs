@@ -281,7 +281,7 @@ impl Vessel {
 }
 
 /// A regular wave prepared for one ship and commanded heading.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct WaveCase {
     /// λ [m].
     pub wave_length: f64,
@@ -300,7 +300,7 @@ pub struct WaveCase {
 }
 
 /// Run timing [s].
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Timing {
     /// Wave ramp.
     pub ramp: f64,

@@ -10,7 +10,7 @@ use crate::hull::stability::WaveProfile;
 use crate::hull::Hull;
 
 /// GZ(φ, phase) [m] for one wave.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct GzTable {
     heels: Vec<f64>,
     phases: usize,

@@ -50,7 +50,7 @@ pub fn weight(s: f64, r: f64, hs: f64, tz: f64, length: f64, g: f64, (ds, dr): (
 }
 
 /// The Level 2 result.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Level2 {
     /// C.
     pub c: f64,
@@ -110,7 +110,7 @@ pub fn sea_state_probability(
 /// that [`sea_state_probability`] at many Froude numbers costs one pass over stored weights.
 /// They do not depend on the ship otherwise, so a design sweep computes them once for every
 /// variant.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
 pub struct LocalWaveWeights {
     length: f64,
     cells: std::collections::HashMap<(u64, u64), Vec<f64>>,

@@ -31,7 +31,7 @@ use crate::error::{require_in, Error, Result};
 pub use crate::ship::spec::SteeringSpec;
 
 /// What produces the steering force.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub enum Actuator {
     /// Waterjet nozzle: side force from the jet thrust.
     Waterjet,
@@ -45,7 +45,7 @@ pub enum Actuator {
 }
 
 /// Validated steering and autopilot settings.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Steering {
     /// The actuator.
     pub actuator: Actuator,

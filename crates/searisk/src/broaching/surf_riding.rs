@@ -61,7 +61,7 @@ pub fn surge_force_on_stations(
 }
 
 /// Effective thrust T_e(u; n) = τ₀n² + τ₁un + τ₂u² [N] (n in 1/s, u in m/s).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Thrust {
     /// τ₀ [N·s²].
     pub tau0: f64,
@@ -79,7 +79,7 @@ impl Thrust {
 }
 
 /// The surge model: mass with added mass, thrust and calm-water resistance.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct SurgeModel {
     /// m + m_x [kg].
     pub mass: f64,
@@ -143,7 +143,7 @@ impl SurgeModel {
 }
 
 /// A critical condition for surf-riding.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Critical {
     /// Propeller rate n_cr [1/s].
     pub rate: f64,

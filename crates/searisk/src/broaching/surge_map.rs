@@ -20,7 +20,7 @@ use super::surf_riding::SurgeModel;
 use crate::error::Result;
 
 /// Timing of a classification run [s].
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct RunTiming {
     /// Wave ramp duration.
     pub ramp: f64,
@@ -104,7 +104,7 @@ pub fn classify(
 }
 
 /// One case of a map: wave steepness H/λ, λ/L and nominal Froude number.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct MapCase {
     /// H/λ.
     pub steepness: f64,

@@ -19,7 +19,7 @@
 use crate::hull::Hull;
 
 /// Wave forces [N] and moments [N·m] on the hull.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct WaveLoads {
     /// Surge force X_W [N].
     pub surge: f64,
@@ -32,7 +32,7 @@ pub struct WaveLoads {
 }
 
 /// The sectional data the wave forces need, computed once per hull.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct WaveForceModel {
     /// (x − x_ref, S·Δx weight, d, z_centroid − z_ref) per station.
     stations: Vec<(f64, f64, f64, f64)>,
@@ -41,7 +41,7 @@ pub struct WaveForceModel {
 
 /// The wave forces in one regular wave, with the depth attenuation of every station
 /// precomputed (the time-domain models call [`RegularWaveForces::loads`] at every step).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct RegularWaveForces {
     /// (x, S·Δx·e^{−kd/2}, z lever) per station.
     stations: Vec<(f64, f64, f64)>,

@@ -28,7 +28,7 @@ pub struct Plan {
 }
 
 /// The result of one check.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct CheckResult {
     /// Index of the criterion in its set.
     pub criterion: usize,

@@ -24,7 +24,7 @@ pub const HS_BRACKET: (f64, f64) = (0.05, 20.0);
 pub const HS_TOLERANCE: f64 = 1e-4;
 
 /// How the wave period follows the wave height.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub enum PeriodRule {
     /// Fixed peak period T_p [s].
     PeakPeriod(f64),
@@ -43,7 +43,7 @@ impl PeriodRule {
 }
 
 /// The operating sea: spectrum shape, spreading and the integration grid.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SeaModel {
     /// How T_p follows H_s.
     pub period: PeriodRule,
@@ -70,7 +70,7 @@ impl SeaModel {
 }
 
 /// The limiting wave height of one cell.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Limit {
     /// Limiting H_s [m]: 0 when even the lowest bracket fails, the upper bracket when nothing
     /// limits below it.
@@ -123,7 +123,7 @@ fn worst(results: &[CheckResult], only: Option<usize>) -> (f64, usize) {
 }
 
 /// Limiting wave heights over speeds × headings, for the whole set and for each criterion alone.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct OperabilityGrid {
     /// Speeds [m/s].
     pub speeds: Vec<f64>,

@@ -25,7 +25,7 @@ use crate::seakeeping::Quantity;
 use crate::units::GRAVITY;
 
 /// What a criterion measures.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub enum Measure {
     /// Standard deviation (RMS) of a response.
     Rms(Quantity),
@@ -95,7 +95,7 @@ impl Measure {
 }
 
 /// Where a criterion is evaluated.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
 pub enum PointSelection {
     /// Not at a point (heave, pitch, roll, VBM).
     None,
@@ -106,7 +106,7 @@ pub enum PointSelection {
 }
 
 /// The unit a limit is written in, and its factor to SI.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct DisplayUnit {
     /// The unit's name.
     pub name: &'static str,
@@ -143,7 +143,7 @@ impl DisplayUnit {
 }
 
 /// One criterion: a measure at a point with a limit (SI, and the unit it is shown in).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Criterion {
     /// Name shown in tables and as `limiting_criterion`.
     pub name: String,
@@ -158,7 +158,7 @@ pub struct Criterion {
 }
 
 /// A named set of criteria, all of which must be met.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct CriteriaSet {
     /// Set name.
     pub name: String,
@@ -169,7 +169,7 @@ pub struct CriteriaSet {
 }
 
 /// A user set file as written.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct SetFile {
     /// Set name.
@@ -182,7 +182,7 @@ pub struct SetFile {
 }
 
 /// One `[[criterion]]` as written.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct CriterionSpec {
     /// Optional name.

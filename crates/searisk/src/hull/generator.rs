@@ -22,7 +22,7 @@ use super::{Hull, Section};
 use crate::error::{require_in, require_positive, Error, Result};
 
 /// Section families of the generator.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub enum SectionFamily {
     /// Rectangular sections.
     Box,
@@ -96,7 +96,7 @@ impl SectionFamily {
 }
 
 /// Main particulars for the generator.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Particulars {
     /// Length L [m].
     pub length: f64,

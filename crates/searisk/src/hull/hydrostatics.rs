@@ -5,7 +5,7 @@
 use super::Hull;
 
 /// Upright hydrostatics at the design draught.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Hydrostatics {
     /// Displaced volume ∇ [m³].
     pub volume: f64,
@@ -32,7 +32,7 @@ pub struct Hydrostatics {
 }
 
 /// One station's upright underwater data, for the wave-force integrals.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct StationData {
     /// x from amidships [m].
     pub x: f64,

@@ -17,7 +17,7 @@ pub use section::Section;
 use crate::error::{Error, Result};
 
 /// A hull: sections at increasing x, each a closed polygon from keel to deck.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Hull {
     /// Sections, sorted by x.
     pub sections: Vec<Section>,

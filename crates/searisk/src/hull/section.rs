@@ -7,7 +7,7 @@
 //! edge, exact for any simple polygon), then integrated by the shoelace formula.
 
 /// A closed section polygon (counter-clockwise or clockwise; the first point is not repeated).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Section {
     /// Longitudinal position from amidships, forward positive [m].
     pub x: f64,
@@ -16,7 +16,7 @@ pub struct Section {
 }
 
 /// Area and first moments of a plane region.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct AreaMoments {
     /// Area [m²].
     pub area: f64,

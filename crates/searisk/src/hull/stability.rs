@@ -15,7 +15,7 @@ use crate::error::{require_in, require_positive, Error, Result};
 use crate::numerics::illinois;
 
 /// A regular wave along the ship for GZ in waves.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct WaveProfile {
     /// Wave length λ [m].
     pub length: f64,

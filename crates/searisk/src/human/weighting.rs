@@ -10,7 +10,7 @@ use num_complex::Complex64;
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
 /// A frequency weighting.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub enum Weighting {
     /// W_k: vertical (z) acceleration, seated, standing, recumbent (health, comfort).
     Wk,
@@ -27,7 +27,7 @@ pub enum Weighting {
 }
 
 /// Constants f₁…f₆ [Hz] and Q₄, Q₅, Q₆; `None` where a factor is absent (gain 1).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Constants {
     /// High-pass band limit f₁ [Hz].
     pub f1: f64,

@@ -24,19 +24,24 @@ use crate::error::Result;
 use crate::Ship;
 
 /// One row of the risk table.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct RiskRow {
-    /// The event and its frequency.
+    /// The event and its frequency (serialised inline: `name`, `hazard`, `per_hour`,
+    /// `per_year`).
+    #[serde(flatten)]
     pub event: EventEstimate,
     /// Consequence class.
     pub severity: Severity,
     /// FI (None when the event never occurs).
     pub frequency_index: Option<u8>,
+    /// SI of the severity (None for `none`).
+    pub severity_index: Option<u8>,
     /// RI = FI + SI (None without a frequency or a severity index).
     pub risk_index: Option<u8>,
     /// Band of RI.
     pub band: Option<Band>,
     /// Equivalent fatalities per year: per_year × 10^(SI − 3).
+    #[serde(rename = "risk_equivalent_fatalities_per_year")]
     pub risk: f64,
     /// Cost per event.
     pub cost_per_event: f64,
@@ -45,15 +50,19 @@ pub struct RiskRow {
 }
 
 /// The expected annual cost and its parts (currency units per year).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct CostBreakdown {
     /// Σ events × their cost.
+    #[serde(rename = "events_per_year")]
     pub events: f64,
     /// Delay hours × schedule rate.
+    #[serde(rename = "delay_per_year")]
     pub delay: f64,
     /// Fuel change from speed reduction (negative: saved).
+    #[serde(rename = "fuel_per_year")]
     pub fuel: f64,
     /// Building-cost annuity.
+    #[serde(rename = "building_per_year")]
     pub building: f64,
     /// Structural weight [t] behind it.
     pub structural_weight_t: f64,
@@ -64,7 +73,7 @@ pub struct CostBreakdown {
 }
 
 /// Risk rows and costs.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct RiskReport {
     /// One row per event.
     pub rows: Vec<RiskRow>,
@@ -103,6 +112,7 @@ pub fn assess(ship: &Ship, profile: &Profile, lt: &LongTerm) -> Result<RiskRepor
                 event: e.clone(),
                 severity,
                 frequency_index: fi,
+                severity_index: severity.index(),
                 risk_index: ri,
                 band: ri.map(Band::of),
                 risk: e.per_year * severity.equivalent_fatalities(),

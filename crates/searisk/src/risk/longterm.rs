@@ -46,13 +46,16 @@ use crate::waves::{Spectrum, Spreading};
 use crate::Ship;
 
 /// The hazards of the report (§4.1).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
 pub enum Hazard {
     /// Crew and passenger injury and disorientation (excessive motions).
+    #[serde(rename = "injury and disorientation")]
     Injury,
     /// Structural failure (wave loads, slamming, green water).
+    #[serde(rename = "structural failure")]
     Structural,
     /// Loss of control (surf-riding, broaching, capsize).
+    #[serde(rename = "loss of control")]
     LossOfControl,
 }
 
@@ -68,7 +71,7 @@ impl Hazard {
 }
 
 /// Options of the integration.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct Options {
     /// JONSWAP peak enhancement γ.
     pub gamma: f64,
@@ -83,7 +86,7 @@ pub struct Options {
 }
 
 /// One event's estimate.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct EventEstimate {
     /// Name (`criterion:…`, `slamming@FP`, `vbm_exceedance`, `surf_riding`, …).
     pub name: String,
@@ -96,7 +99,7 @@ pub struct EventEstimate {
 }
 
 /// The long-term result.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct LongTerm {
     /// Events in a stable order.
     pub events: Vec<EventEstimate>,

@@ -19,7 +19,7 @@ use crate::error::{Error, Result};
 
 /// FSA severity classes, plus `none` for events with a cost but no safety consequence of their
 /// own (they get no risk index and no equivalent fatalities).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Deserialize, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Severity {
     /// No safety consequence (cost only).
@@ -79,13 +79,16 @@ pub fn frequency_index(per_year: f64) -> Option<u8> {
 }
 
 /// The acceptance band of a risk index.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub enum Band {
     /// RI ≤ 5.
+    #[serde(rename = "broadly acceptable")]
     BroadlyAcceptable,
     /// 6 ≤ RI ≤ 8.
+    #[serde(rename = "ALARP")]
     Alarp,
     /// RI ≥ 9.
+    #[serde(rename = "intolerable")]
     Intolerable,
 }
 

@@ -61,7 +61,7 @@ pub fn kind(name: &str) -> &str {
 }
 
 /// One route leg.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Leg {
     /// Name.
     pub name: String,
@@ -76,7 +76,7 @@ pub struct Leg {
 }
 
 /// The master's speed policy.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub enum Policy {
     /// Keep the nominal speed whatever the sea.
     KeepSpeed,
@@ -106,7 +106,7 @@ pub(crate) fn candidates(v0: f64, policy: &Policy) -> Vec<f64> {
 }
 
 /// The loss-of-control models to include.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub enum LossOfControl {
     /// None.
     Off,
@@ -117,7 +117,7 @@ pub enum LossOfControl {
 }
 
 /// The `[profile]` table.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ProfileTable {
     /// Name.
@@ -145,7 +145,7 @@ pub struct ProfileTable {
 }
 
 /// One `[[leg]]`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct LegSpec {
     /// Name.
@@ -167,7 +167,7 @@ pub struct LegSpec {
 }
 
 /// A consequence class and cost for an event (or a kind of event).
-#[derive(Debug, Clone, Copy, Deserialize)]
+#[derive(Debug, Clone, Copy, Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ConsequenceSpec {
     /// FSA severity.
@@ -177,7 +177,7 @@ pub struct ConsequenceSpec {
 }
 
 /// The `[costs]` table (currency units; all default 0 except the structural-weight inputs).
-#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct CostRates {
     /// Cost of one hour of delay.
@@ -195,7 +195,7 @@ pub struct CostRates {
 }
 
 /// The whole profile file.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ProfileFile {
     /// Settings.
@@ -211,7 +211,7 @@ pub struct ProfileFile {
 }
 
 /// A validated profile.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct Profile {
     /// Name.
     pub name: String,

@@ -16,7 +16,7 @@ use super::encounter::Kinematics;
 use super::vertical::VerticalTransfer;
 
 /// Responses at a point x [m] from amidships, per metre of wave amplitude.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct PointTransfer {
     /// Vertical motion u = w − xθ [m/m], positive up.
     pub motion: Complex64,

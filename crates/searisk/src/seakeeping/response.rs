@@ -16,7 +16,7 @@ use crate::human::Weighting;
 use crate::ship::Ship;
 
 /// A response quantity. The names are fixed: users and other tools rely on them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
 pub enum Quantity {
     /// Heave of the box centre (amidships) [m/m].
     Heave,
@@ -160,7 +160,7 @@ impl Quantity {
 }
 
 /// A response to evaluate: a quantity, at a point (index into [`Ship::points`]) where it needs one.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
 pub struct ResponseId {
     /// The quantity.
     pub quantity: Quantity,
@@ -191,7 +191,7 @@ impl ResponseId {
 }
 
 /// A position in ship axes [m]: x forward from amidships, y to port, z up from the waterline.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct Position {
     /// x [m].
     pub x: f64,
@@ -228,7 +228,7 @@ impl From<&crate::ship::Point> for Position {
 }
 
 /// All transfer functions at one wave frequency, speed and heading (no allocation).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct FrequencyResponse {
     /// Kinematics (ω, k, α, ϖ).
     pub kin: Kinematics,
@@ -322,7 +322,7 @@ impl FrequencyResponse {
 }
 
 /// A ship's closed-form vertical response model, with its constants computed once.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ResponseModel {
     hull: BoxHull,
     roll: RollModel,

@@ -22,7 +22,7 @@ pub use crate::ship::spec::{RollOptions, RollSpec, DEFAULT_DAMPING_FRACTION, FIT
 use crate::ship::Ship;
 
 /// The inputs of the roll model, in SI.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct RollHull {
     /// Length L [m].
     pub length: f64,
@@ -47,7 +47,7 @@ pub struct RollHull {
 }
 
 /// The closed-form roll model of one ship, with its constants computed once.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct RollModel {
     length: f64,
     /// B = C_wp·B₀ [m].

@@ -19,7 +19,7 @@ use crate::numerics::{pitch_shape, sinc};
 use crate::ship::SmithFactor;
 
 /// Ship constants the vertical model needs.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct BoxHull {
     /// Length L [m].
     pub length: f64,
@@ -32,7 +32,7 @@ pub struct BoxHull {
 }
 
 /// Heave and pitch at one frequency, with the intermediate quantities of eqs. (1.5)–(1.13).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct VerticalTransfer {
     /// Heave W/a [m/m], positive up.
     pub heave: Complex64,

@@ -26,7 +26,7 @@ pub struct PointSpec {
 }
 
 /// A validated point on the ship (SI).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Point {
     /// Name.
     pub name: String,

@@ -7,7 +7,7 @@
 //! wave). Samples before the first and after the last up-crossing are not a wave.
 
 /// One individual wave.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Wave {
     /// Zero up-crossing period [s].
     pub period: f64,
@@ -20,7 +20,7 @@ pub struct Wave {
 }
 
 /// Crossing statistics of a record.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct CrossingStats {
     /// The individual waves.
     pub waves: Vec<Wave>,

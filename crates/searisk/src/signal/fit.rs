@@ -19,7 +19,7 @@ use crate::waves::spectrum::Period;
 use crate::waves::{Spectrum, Spreading};
 
 /// A measured response: which response, and its band powers on the bins k·Δf, k = 0…n−1.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct MeasuredChannel {
     /// The response.
     pub response: ResponseId,
@@ -47,7 +47,7 @@ impl MeasuredChannel {
 }
 
 /// Frequency bins k·Δf, k = 0…n−1, of width Δf [Hz] (those of a Welch estimate).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Bins {
     /// Width Δf [Hz].
     pub df: f64,
@@ -110,7 +110,7 @@ fn misfit(measured: &[MeasuredChannel], predicted: &[Vec<f64>]) -> (f64, f64) {
 }
 
 /// A sea-state estimate.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct SeaEstimate {
     /// Significant wave height [m].
     pub hs: f64,
@@ -124,7 +124,7 @@ pub struct SeaEstimate {
 }
 
 /// How the sea is parameterised in the search.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SeaSearch {
     /// JONSWAP γ.
     pub gamma: f64,

@@ -138,7 +138,7 @@ pub fn weight_time_domain(x: &[f64], fs: f64, w: Weighting) -> Result<Vec<f64>> 
 }
 
 /// Exposure measures of a weighted acceleration record a_w [m/s²] at f_s [Hz].
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Exposure {
     /// Weighted RMS a_w [m/s²].
     pub rms: f64,
@@ -184,7 +184,7 @@ pub fn exposure(aw: &[f64], fs: f64) -> Exposure {
 }
 
 /// Octave or one-third-octave bands (base-10 centres, IEC 61260).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub enum Bands {
     /// Octave: f_c = 10^{3n/10}, edges f_c·10^{±3/20}.
     Octave,

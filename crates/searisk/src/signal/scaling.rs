@@ -20,7 +20,7 @@
 //! | mass | 3 | ×ρ_s/ρ_m |
 
 /// What a channel measures, for scaling.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub enum Dimension {
     /// Length (m).
     Length,

@@ -19,7 +19,7 @@ use crate::ship::Ship;
 use crate::statistics::SeaState;
 
 /// What to simulate.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SimulationSpec {
     /// Ship speed [m/s].
     pub speed: f64,

@@ -11,7 +11,7 @@ use rand_chacha::ChaCha8Rng;
 use crate::error::{require_in, Result};
 
 /// One harmonic component: amplitude, frequency [rad/s] and phase [rad].
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Component {
     /// Frequency [rad/s].
     pub omega: f64,

@@ -15,7 +15,7 @@ use super::welch::{csd, WelchOptions};
 use crate::error::{require_positive, Error, Result};
 
 /// One frequency of an estimated transfer function.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct TransferPoint {
     /// Frequency [Hz].
     pub frequency: f64,

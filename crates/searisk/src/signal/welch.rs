@@ -14,7 +14,7 @@ use super::window::Window;
 use crate::error::{require_positive, Error, Result};
 
 /// Options of a Welch estimate.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct WelchOptions {
     /// Window.
     pub window: Window,
@@ -46,7 +46,7 @@ impl Default for WelchOptions {
 }
 
 /// A one-sided spectral estimate.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SpectralEstimate {
     /// Frequencies [Hz].
     pub frequency: Vec<f64>,

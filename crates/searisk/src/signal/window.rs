@@ -21,7 +21,7 @@ pub const FLATTOP: [f64; 5] = [
 ];
 
 /// A data window.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub enum Window {
     /// Rectangular.
     Boxcar,

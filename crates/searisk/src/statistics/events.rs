@@ -8,7 +8,7 @@
 use super::short_term::Moments;
 
 /// An event's per-encounter probability and its rate.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct EventRate {
     /// Probability per relative-motion cycle [-].
     pub probability: f64,

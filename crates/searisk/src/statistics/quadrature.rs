@@ -11,7 +11,7 @@ pub const DEFAULT_OMEGA_RANGE: (f64, f64) = (0.05, 4.0);
 pub const DEFAULT_INTERVALS: usize = 800;
 
 /// Wave frequencies ω_i [rad/s] with quadrature weights W_i, so that ∫f dω ≈ Σ W_i f(ω_i).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct FrequencyGrid {
     omega: Vec<f64>,
     weight: Vec<f64>,

@@ -20,7 +20,7 @@ mod linearisation;
 pub const DEFAULT_DIRECTIONS: usize = 24;
 
 /// Encounter-frequency spectral moments of one response [unit², unit²/s², unit²/s⁴].
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct Moments {
     /// m₀ = variance.
     pub m0: f64,
@@ -69,17 +69,34 @@ impl Moments {
 }
 
 /// A stationary sea state: a frequency spectrum and, for short-crested seas, a spreading.
-#[derive(Debug, Clone, PartialEq)]
+/// Built by [`SeaState::new`], [`SeaState::long_crested`] or [`SeaState::short_crested`] from
+/// validated parts; read with the accessors.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SeaState {
     /// The frequency spectrum.
-    pub spectrum: Spectrum,
+    pub(crate) spectrum: Spectrum,
     /// cosⁿ spreading; `None` for long-crested seas.
-    pub spreading: Option<Spreading>,
+    pub(crate) spreading: Option<Spreading>,
     /// Number of discrete spreading directions.
-    pub directions: usize,
+    pub(crate) directions: usize,
 }
 
 impl SeaState {
+    /// The frequency spectrum.
+    pub fn spectrum(&self) -> &Spectrum {
+        &self.spectrum
+    }
+
+    /// The cosⁿ spreading (`None`: long-crested).
+    pub fn spreading(&self) -> Option<Spreading> {
+        self.spreading
+    }
+
+    /// The number of discrete spreading directions (1 when long-crested).
+    pub fn directions(&self) -> usize {
+        self.directions
+    }
+
     /// A long-crested sea.
     pub fn long_crested(spectrum: Spectrum) -> Self {
         SeaState {
@@ -124,7 +141,7 @@ type PerDirection = (Vec<Vec<Moments>>, Vec<Vec<Moments>>);
 /// The spectrum is evaluated once on the grid; each (speed, direction) pass evaluates the
 /// transfer functions once per frequency and accumulates every response; nothing is allocated
 /// per frequency.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct ShortTerm {
     model: ResponseModel,
     grid: FrequencyGrid,

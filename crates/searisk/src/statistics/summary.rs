@@ -12,7 +12,7 @@ use super::extremes::most_probable_largest;
 use super::short_term::Moments;
 
 /// What a row describes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub enum RowKind {
     /// A linear response.
     Response(Quantity),
@@ -54,7 +54,7 @@ impl RowKind {
 }
 
 /// One output row. Empty (`None`) cells are those that do not apply.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct StatRow {
     /// The quantity.
     pub kind: RowKind,

@@ -22,7 +22,7 @@ pub const SPEEDS_KN: [f64; 2] = [5.0, 40.0];
 pub const HEADINGS_DEG: [f64; 7] = [0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.0];
 
 /// One variant of the study.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct Variant {
     /// The report's name, e.g. `SSC13-21`.
     pub name: String,

@@ -37,7 +37,7 @@ use crate::statistics::{FrequencyGrid, SeaState};
 use crate::Ship;
 
 /// The `[study]` table.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct StudyTable {
     /// Name.
@@ -65,7 +65,7 @@ pub struct StudyTable {
 }
 
 /// The whole study file.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct StudyFile {
     /// Settings.
@@ -139,7 +139,7 @@ impl StudyFile {
 }
 
 /// One variant: its parameter values and its ship.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct SweepVariant {
     /// (key, value) in grid order.
     pub values: Vec<(String, f64)>,
@@ -190,7 +190,7 @@ pub fn variants(base: &ShipFile, grid: &BTreeMap<String, Vec<f64>>) -> Result<Ve
 }
 
 /// Results of one variant.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct VariantResult {
     /// Significant values `[speed][heading][column]`.
     pub significant: Vec<Vec<Vec<f64>>>,

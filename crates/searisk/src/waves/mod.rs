@@ -7,5 +7,5 @@ pub mod spectrum;
 pub mod spreading;
 
 pub use scatter::Scatter;
-pub use spectrum::Spectrum;
+pub use spectrum::{Spectrum, SpectrumFamily};
 pub use spreading::Spreading;

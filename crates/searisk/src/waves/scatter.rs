@@ -40,7 +40,7 @@ use crate::error::{require_in, Error, Result};
 
 /// One cell of a scatter diagram as read, before validation: class values and an occurrence
 /// weight of any scale (a probability, a percentage, a count of observations).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct RawCell {
     /// Significant wave height [m] (class value).
     pub hs_m: f64,
@@ -191,7 +191,7 @@ impl<'a> IntoIterator for &'a Scatter {
 
 /// A built-in diagram: its name (`builtin:NAME` in profiles, `--builtin NAME` on the command
 /// line) and its provenance in one line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub struct Builtin {
     /// Name.
     pub name: &'static str,
@@ -307,7 +307,7 @@ fn parse_matrix(text: &str, source: &str) -> Result<Vec<RawCell>> {
 }
 
 /// The DNV-RP-C205 North Atlantic joint model parameters.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct JointModel {
     /// Weibull scale α [m].
     pub alpha: f64,

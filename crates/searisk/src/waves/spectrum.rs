@@ -1,10 +1,10 @@
 //! One-sided wave frequency spectra S(ω) [m²·s/rad].
 //!
-//! - [`Spectrum::SeedJonswap`]: the report's generalized JONSWAP, eqs. (6.2)–(6.5), in
+//! - [`SpectrumFamily::SeedJonswap`]: the report's generalized JONSWAP, eqs. (6.2)–(6.5), in
 //!   (H_S, T_S, γ) with T_S the mean period T₁ (docs/decisions.md#d-ws-1).
-//! - [`Spectrum::Jonswap`]: DNV-RP-C205 §3.5.5 JONSWAP in (H_s, T_p, γ), normalised with
+//! - [`SpectrumFamily::Jonswap`]: DNV-RP-C205 §3.5.5 JONSWAP in (H_s, T_p, γ), normalised with
 //!   A_γ = 1 − 0.287 ln γ.
-//! - [`Spectrum::PiersonMoskowitz`]: the two-parameter Pierson–Moskowitz (ITTC/Bretschneider)
+//! - [`SpectrumFamily::PiersonMoskowitz`]: the two-parameter Pierson–Moskowitz (ITTC/Bretschneider)
 //!   spectrum in (H_s, T_p), exactly normalised (∫S dω = H_s²/16).
 
 use std::f64::consts::PI;
@@ -13,7 +13,7 @@ use super::periods::{self, seed_f1_f2};
 use crate::error::{require_in, Error, Result};
 
 /// Which characteristic period a sea state is given by.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub enum Period {
     /// Peak period T_p [s].
     Peak(f64),
@@ -33,10 +33,19 @@ impl Period {
     }
 }
 
-/// A one-sided wave spectrum. Construct through the validating functions
-/// ([`Spectrum::seed_jonswap`], [`Spectrum::jonswap`], [`Spectrum::pierson_moskowitz`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Spectrum {
+/// A one-sided wave spectrum, validated: construct it through [`Spectrum::seed_jonswap`],
+/// [`Spectrum::jonswap`] or [`Spectrum::pierson_moskowitz`]; read its family and parameters
+/// with [`Spectrum::family`].
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Spectrum {
+    family: SpectrumFamily,
+}
+
+/// The spectrum families and their parameters (read-only: a [`Spectrum`] is built only by its
+/// validating constructors).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[serde(tag = "family", rename_all = "snake_case")]
+pub enum SpectrumFamily {
     /// Report eq. (6.2): H_S [m], mean period T_S [s], peak enhancement γ ∈ [1, 6].
     SeedJonswap {
         /// Significant wave height [m].
@@ -78,6 +87,11 @@ fn check_gamma(gamma: f64) -> Result<f64> {
 }
 
 impl Spectrum {
+    /// The family and its parameters.
+    pub fn family(&self) -> SpectrumFamily {
+        self.family
+    }
+
     /// The report's generalized JONSWAP (6.2). A T_z is converted with eq. (6.6); a T_p with the
     /// spectrum's own peak, T_p = 2π·0.206·F₂·T_S.
     pub fn seed_jonswap(hs: f64, period: Period, gamma: f64) -> Result<Self> {
@@ -89,7 +103,9 @@ impl Spectrum {
             Period::ZeroCrossing(_) => t * periods::gran_ts_over_tz(gamma),
             Period::Peak(_) => t / periods::seed_tp_over_ts(gamma),
         };
-        Ok(Spectrum::SeedJonswap { hs, ts, gamma })
+        Ok(Spectrum {
+            family: SpectrumFamily::SeedJonswap { hs, ts, gamma },
+        })
     }
 
     /// DNV-RP-C205 JONSWAP. A T_z or T₁ is converted to T_p with the DNV polynomials in γ.
@@ -102,7 +118,9 @@ impl Spectrum {
             Period::Mean(_) => t / periods::dnv_t1_over_tp(gamma),
             Period::ZeroCrossing(_) => t / periods::dnv_tz_over_tp(gamma),
         };
-        Ok(Spectrum::Jonswap { hs, tp, gamma })
+        Ok(Spectrum {
+            family: SpectrumFamily::Jonswap { hs, tp, gamma },
+        })
     }
 
     /// Two-parameter Pierson–Moskowitz. A T_z or T₁ is converted with the exact PM ratios.
@@ -114,44 +132,48 @@ impl Spectrum {
             Period::Mean(_) => t / periods::pm_t1_over_tp(),
             Period::ZeroCrossing(_) => t / periods::pm_tz_over_tp(),
         };
-        Ok(Spectrum::PiersonMoskowitz { hs, tp })
+        Ok(Spectrum {
+            family: SpectrumFamily::PiersonMoskowitz { hs, tp },
+        })
     }
 
     /// Significant wave height parameter [m].
     pub fn hs(&self) -> f64 {
-        match *self {
-            Spectrum::SeedJonswap { hs, .. }
-            | Spectrum::Jonswap { hs, .. }
-            | Spectrum::PiersonMoskowitz { hs, .. } => hs,
+        match self.family {
+            SpectrumFamily::SeedJonswap { hs, .. }
+            | SpectrumFamily::Jonswap { hs, .. }
+            | SpectrumFamily::PiersonMoskowitz { hs, .. } => hs,
         }
     }
 
     /// Peak period T_p [s] of the spectrum as defined.
     pub fn peak_period(&self) -> f64 {
-        match *self {
-            Spectrum::SeedJonswap { ts, gamma, .. } => ts * periods::seed_tp_over_ts(gamma),
-            Spectrum::Jonswap { tp, .. } | Spectrum::PiersonMoskowitz { tp, .. } => tp,
+        match self.family {
+            SpectrumFamily::SeedJonswap { ts, gamma, .. } => ts * periods::seed_tp_over_ts(gamma),
+            SpectrumFamily::Jonswap { tp, .. } | SpectrumFamily::PiersonMoskowitz { tp, .. } => tp,
         }
     }
 
     /// Peak enhancement factor γ (1 for Pierson–Moskowitz).
     pub fn gamma(&self) -> f64 {
-        match *self {
-            Spectrum::SeedJonswap { gamma, .. } | Spectrum::Jonswap { gamma, .. } => gamma,
-            Spectrum::PiersonMoskowitz { .. } => 1.0,
+        match self.family {
+            SpectrumFamily::SeedJonswap { gamma, .. } | SpectrumFamily::Jonswap { gamma, .. } => {
+                gamma
+            }
+            SpectrumFamily::PiersonMoskowitz { .. } => 1.0,
         }
     }
 
     /// A one-line description for output headers.
     pub fn describe(&self) -> String {
-        match *self {
-            Spectrum::SeedJonswap { hs, ts, gamma } => {
+        match self.family {
+            SpectrumFamily::SeedJonswap { hs, ts, gamma } => {
                 format!("generalized JONSWAP (report eq. 6.2) Hs={hs} m Ts={ts:.4} s gamma={gamma}")
             }
-            Spectrum::Jonswap { hs, tp, gamma } => {
+            SpectrumFamily::Jonswap { hs, tp, gamma } => {
                 format!("JONSWAP (DNV-RP-C205) Hs={hs} m Tp={tp:.4} s gamma={gamma}")
             }
-            Spectrum::PiersonMoskowitz { hs, tp } => {
+            SpectrumFamily::PiersonMoskowitz { hs, tp } => {
                 format!("Pierson-Moskowitz Hs={hs} m Tp={tp:.4} s")
             }
         }
@@ -165,8 +187,8 @@ impl Spectrum {
         if omega.is_nan() || omega <= 0.0 || !omega.is_finite() {
             return 0.0;
         }
-        match *self {
-            Spectrum::SeedJonswap { hs, ts, gamma } => {
+        match self.family {
+            SpectrumFamily::SeedJonswap { hs, ts, gamma } => {
                 // (6.2)–(6.5): S = S_PM(ω; H_S, F₂T_S)/F₁ · γ^{exp(−½((0.206F₂T_Sω − 1)/σ)²)},
                 // (6.3): S_PM(ω; H, T) = 173 H² T⁻⁴ ω⁻⁵ exp(−692 (ωT)⁻⁴).
                 let (f1, f2) = seed_f1_f2(gamma);
@@ -179,7 +201,7 @@ impl Spectrum {
                 let r = ((y - 1.0) / sigma).powi(2);
                 s_pm / f1 * gamma.powf((-0.5 * r).exp())
             }
-            Spectrum::Jonswap { hs, tp, gamma } => {
+            SpectrumFamily::Jonswap { hs, tp, gamma } => {
                 // DNV-RP-C205 (3.5.5): S_J = A_γ S_PM γ^{exp(−½((ω−ω_p)/(σω_p))²)}.
                 let wp = 2.0 * PI / tp;
                 let sigma = if omega <= wp { 0.07 } else { 0.09 };
@@ -188,7 +210,7 @@ impl Spectrum {
                     * pm_density(hs, wp, omega)
                     * gamma.powf((-0.5 * r).exp())
             }
-            Spectrum::PiersonMoskowitz { hs, tp } => pm_density(hs, 2.0 * PI / tp, omega),
+            SpectrumFamily::PiersonMoskowitz { hs, tp } => pm_density(hs, 2.0 * PI / tp, omega),
         }
     }
 }

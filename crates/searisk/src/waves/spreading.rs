@@ -11,7 +11,7 @@ use crate::error::{Error, Result};
 pub const MAX_SPREADING_N: u32 = 100;
 
 /// A cosⁿ spreading function with an even exponent n ≥ 2.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Spreading {
     n: u32,
 }
