@@ -23,14 +23,39 @@ pub fn pitch_shape(u: f64) -> f64 {
 }
 
 /// [1 − cos u − (u/2) sin u]/(4u²), the bending-moment shape of eq. (3.1) with u = k_eL/2
-/// (so the denominator is (k_eL)²). Series u²/96 − u⁴/1440 + u⁶/53760 for |u| < 0.1.
+/// (so the denominator is (k_eL)²).
+///
+/// Evaluated as sin h·(sin h − h cos h)/(2u²), h = u/2 (the same by 1 − cos u = 2 sin²h and
+/// sin u = 2 sin h cos h), with the bracket from [`sin_minus_h_cos`]: the printed form loses
+/// up to ε·24/u⁴ to cancellation (1e-11 relative near u = 0.1, where a three-term series had
+/// taken over with a truncation error of 3e-11); this one stays at rounding for every u.
 pub fn bending_shape(u: f64) -> f64 {
-    if u.abs() < 0.1 {
-        let u2 = u * u;
-        u2 / 96.0 - u2 * u2 / 1440.0 + u2 * u2 * u2 / 53760.0
-    } else {
-        (1.0 - u.cos() - 0.5 * u * u.sin()) / (4.0 * u * u)
+    if u == 0.0 {
+        return 0.0;
     }
+    let h = 0.5 * u;
+    h.sin() * sin_minus_h_cos(h) / (2.0 * u * u)
+}
+
+/// sin h − h cos h without cancellation: for |h| < 1 its Taylor series
+/// Σ (−1)ⁿ⁺¹ 2n h²ⁿ⁺¹/(2n + 1)! = h³/3 − h⁵/30 + h⁷/840 − …, summed until the terms fall below
+/// rounding; beyond, the direct form, whose relative rounding error (about 3ε/h²) is below 1e-15.
+fn sin_minus_h_cos(h: f64) -> f64 {
+    if h.abs() >= 1.0 {
+        return h.sin() - h * h.cos();
+    }
+    let h2 = h * h;
+    let mut term = h * h2 / 3.0;
+    let mut sum = term;
+    for n in 1..20 {
+        // term_{n+1}/term_n = −h²/(2n(2n + 3)).
+        term *= -h2 / f64::from(2 * n * (2 * n + 3));
+        sum += term;
+        if term.abs() <= 1e-17 * sum.abs() {
+            break;
+        }
+    }
+    sum
 }
 
 /// Root of an increasing f on a bracket, f(lo) ≤ 0 ≤ f(hi), by regula falsi with the Illinois
@@ -101,6 +126,32 @@ mod tests {
         assert_eq!(sinc(0.0), 1.0);
         assert_eq!(pitch_shape(0.0), 0.0);
         assert_eq!(bending_shape(0.0), 0.0);
+    }
+
+    #[test]
+    fn bending_shape_is_accurate_to_rounding_where_the_printed_form_cancels() {
+        // Reference: the Taylor series of [1 − cos u − (u/2) sin u]/(4u²),
+        // Σ_{m≥2} (−1)^m (m − 1) u^{2m−2}/(4(2m)!), whose first term dominates for u ≤ 1 (no
+        // cancellation). The printed form with a three-term series below u = 0.1 was up to
+        // 3e-11 off near the switch (found by the port/starboard property of
+        // tests/properties.rs).
+        let reference = |u: f64| {
+            let (mut sum, mut fact) = (0.0, 24.0); // (2m)! for m = 2
+            for m in 2..30u32 {
+                if m > 2 {
+                    fact *= f64::from((2 * m - 1) * (2 * m));
+                }
+                let sign = if m % 2 == 0 { 1.0 } else { -1.0 };
+                sum += sign * f64::from(m - 1) * u.powi(2 * m as i32 - 2) / (4.0 * fact);
+            }
+            sum
+        };
+        for u in [
+            1e-6, 0.01, 0.05, 0.0999, 0.1, 0.104, 0.2, 0.5, 1.0, 1.9, 2.1,
+        ] {
+            let (b, r) = (bending_shape(u), reference(u));
+            assert!((b / r - 1.0).abs() < 2e-15, "u {u}: {b:e} vs {r:e}");
+        }
     }
 
     #[test]
