@@ -205,11 +205,16 @@ fn scatter_prints_the_builtin_climate_summing_to_one() {
             .unwrap();
         assert_eq!((top[0], top[1]), ("1.5", "7.5"));
         // 7738.0 of 100 000 (CSV numbers carry every digit of the f64).
-        assert!((top[2].parse::<f64>().unwrap() - 0.07738).abs() < 1e-12, "{}", top[2]);
+        assert!(
+            (top[2].parse::<f64>().unwrap() - 0.07738).abs() < 1e-12,
+            "{}",
+            top[2]
+        );
     }
+    // An unknown name is a usage error listing the built-in diagrams.
     let o = searisk(&["scatter", "--builtin", "nowhere"]);
     let (_, e) = out(&o);
-    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(o.status.code(), Some(2));
     assert!(e.contains("iacs-north-atlantic, dnv-north-atlantic"), "{e}");
 }
 

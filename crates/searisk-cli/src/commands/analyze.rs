@@ -53,6 +53,27 @@ impl RecordArgs {
     }
 }
 
+/// The Welch windows of `--window` (`analyze`, `rao-from-records`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum WindowArg {
+    /// Flat-top (the report's Appendix 1).
+    Flattop,
+    /// Hann (scipy's default).
+    Hann,
+    /// Rectangular.
+    Boxcar,
+}
+
+impl From<WindowArg> for Window {
+    fn from(w: WindowArg) -> Self {
+        match w {
+            WindowArg::Flattop => Window::Flattop,
+            WindowArg::Hann => Window::Hann,
+            WindowArg::Boxcar => Window::Boxcar,
+        }
+    }
+}
+
 /// Arguments of `searisk analyze`.
 #[derive(Args, Debug)]
 pub struct AnalyzeArgs {
@@ -62,8 +83,8 @@ pub struct AnalyzeArgs {
     #[arg(long = "channel", value_name = "NAME")]
     pub channels: Vec<String>,
     /// Window: flattop (the report's Appendix 1), hann (scipy's default) or boxcar.
-    #[arg(long, value_name = "W", default_value = "hann")]
-    pub window: String,
+    #[arg(long, value_name = "W", value_enum, default_value = "hann")]
+    pub window: WindowArg,
     /// Welch segment length [samples] (scipy default 256; 50 % overlap).
     #[arg(long, value_name = "N", default_value_t = 256)]
     pub nperseg: usize,
@@ -90,7 +111,7 @@ pub const RECORD_STATS_COLUMNS: [&str; 9] = [
 /// `searisk analyze`.
 pub fn run(a: &AnalyzeArgs) -> Result<String> {
     let r = a.prep.load(&a.record)?;
-    let window = Window::from_name(&a.window).context("--window")?;
+    let window = Window::from(a.window);
     anyhow::ensure!(a.nperseg >= 8, "--nperseg {}: at least 8", a.nperseg);
     let opt = WelchOptions {
         window,
@@ -232,4 +253,21 @@ pub fn run(a: &AnalyzeArgs) -> Result<String> {
         files.push(("events.csv", events.csv()?));
     }
     write_files(&a.out, &files, stats.render(a.format)?, a.format)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::ValueEnum;
+
+    #[test]
+    fn window_words_are_the_library_names() {
+        for w in WindowArg::value_variants() {
+            let name = w.to_possible_value().unwrap();
+            assert_eq!(
+                Window::from_name(name.get_name()).unwrap(),
+                Window::from(*w)
+            );
+        }
+    }
 }

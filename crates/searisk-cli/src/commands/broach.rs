@@ -19,16 +19,35 @@ use searisk::ship::Ship;
 use crate::io::{header, write_atomic, Format, Table};
 use crate::plot::{self, Series};
 
+/// The equations of `--model`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ModelArg {
+    /// Surge–sway–roll–yaw.
+    #[value(name = "4dof")]
+    FourDof,
+    /// The report's roll–yaw model.
+    RollYaw,
+}
+
+impl From<ModelArg> for ModelKind {
+    fn from(m: ModelArg) -> Self {
+        match m {
+            ModelArg::FourDof => ModelKind::FourDof,
+            ModelArg::RollYaw => ModelKind::RollYaw,
+        }
+    }
+}
+
 /// Model, timing and event options shared by `broach` and `broach-map`.
 #[derive(Args, Debug, Clone)]
 pub struct ModelArgs {
     /// Equations: `4dof` (surge–sway–roll–yaw) or `roll-yaw` (the report's model).
-    #[arg(long, value_name = "MODEL", default_value = "4dof")]
-    pub model: String,
+    #[arg(long, value_name = "MODEL", value_enum, default_value = "4dof")]
+    pub model: ModelArg,
     /// Roll–yaw model: `critical` (hold the phase of the largest wave yaw moment, the report's
     /// device), `advance` (ξ moves at U cos χ − c), or a phase in wave lengths from a trough.
     #[arg(long, value_name = "PHASE", default_value = "critical")]
-    pub phase: String,
+    pub phase: PhaseRule,
     /// Initial position from a trough in wave lengths (4-DOF and roll–yaw with `advance`).
     #[arg(long, value_name = "X", default_value_t = 0.0)]
     pub initial_phase: f64,
@@ -52,15 +71,8 @@ pub struct ModelArgs {
 impl ModelArgs {
     /// The run options and the phase rule, range-checked with the option names.
     pub(crate) fn options(&self, output_step: f64) -> Result<(RunOptions, PhaseRule)> {
-        let model = ModelKind::from_name(&self.model)?;
-        let phase = match self.phase.as_str() {
-            "critical" => PhaseRule::Critical,
-            "advance" => PhaseRule::Advance,
-            s => match s.parse::<f64>() {
-                Ok(x) if x.is_finite() => PhaseRule::Hold(x),
-                _ => bail!("--phase `{s}`: use critical, advance or a number of wave lengths"),
-            },
-        };
+        let model = ModelKind::from(self.model);
+        let phase = self.phase;
         let initial_phase = require_in(
             "--initial-phase",
             self.initial_phase,
@@ -114,12 +126,31 @@ impl ModelArgs {
     }
 }
 
-/// How the roll–yaw model places the ship on the wave.
+/// How the roll–yaw model places the ship on the wave (`--phase`).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) enum PhaseRule {
+pub enum PhaseRule {
+    /// `critical`: hold the phase of the largest wave yaw moment.
     Critical,
+    /// `advance`: ξ moves at U cos χ − c.
     Advance,
+    /// A number: hold this phase [wave lengths from a trough].
     Hold(f64),
+}
+
+impl std::str::FromStr for PhaseRule {
+    type Err = String;
+
+    /// `critical`, `advance` or a finite number; anything else is a usage error (exit 2).
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "critical" => Ok(PhaseRule::Critical),
+            "advance" => Ok(PhaseRule::Advance),
+            _ => match s.parse::<f64>() {
+                Ok(x) if x.is_finite() => Ok(PhaseRule::Hold(x)),
+                _ => Err("use critical, advance or a number of wave lengths".into()),
+            },
+        }
+    }
 }
 
 impl PhaseRule {

@@ -14,6 +14,70 @@ use searisk::signal::{welch, WelchOptions, Window};
 use crate::cli::RecordArgs;
 use crate::io::{header, Format, Table};
 
+/// The ISO 2631-1 / BS 6841 frequency weightings of `--weighting`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum WeightingArg {
+    /// W_f: motion sickness (vertical), 0.1–0.5 Hz.
+    Wf,
+    /// W_k: vertical acceleration (health, comfort).
+    Wk,
+    /// W_d: horizontal acceleration.
+    Wd,
+    /// W_c: seat back (x).
+    Wc,
+    /// W_e: rotational acceleration.
+    We,
+    /// W_b of BS 6841 (vertical, rail passengers).
+    Wb,
+}
+
+impl From<WeightingArg> for Weighting {
+    fn from(w: WeightingArg) -> Self {
+        match w {
+            WeightingArg::Wf => Weighting::Wf,
+            WeightingArg::Wk => Weighting::Wk,
+            WeightingArg::Wd => Weighting::Wd,
+            WeightingArg::Wc => Weighting::Wc,
+            WeightingArg::We => Weighting::We,
+            WeightingArg::Wb => Weighting::Wb,
+        }
+    }
+}
+
+/// How `--domain` realises the weighting.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum DomainArg {
+    /// In the frequency domain (exact below Nyquist).
+    Frequency,
+    /// In the time domain (bilinear biquads).
+    Time,
+}
+
+/// The band levels of `--bands`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum BandsArg {
+    /// Octave bands.
+    Octave,
+    /// One-third-octave bands.
+    ThirdOctave,
+}
+
+impl From<BandsArg> for Bands {
+    fn from(b: BandsArg) -> Self {
+        match b {
+            BandsArg::Octave => Bands::Octave,
+            BandsArg::ThirdOctave => Bands::ThirdOctave,
+        }
+    }
+}
+
+/// The word a value enum is written as on the command line.
+fn word(v: &impl clap::ValueEnum) -> String {
+    v.to_possible_value()
+        .map(|p| p.get_name().to_string())
+        .unwrap_or_default()
+}
+
 /// Arguments of `searisk comfort`.
 #[derive(Args, Debug)]
 pub struct ComfortArgs {
@@ -24,14 +88,20 @@ pub struct ComfortArgs {
     pub channels: Vec<String>,
     /// Frequency weighting: wf (motion sickness), wk (vertical), wd (horizontal), wc, we, wb
     /// (BS 6841).
-    #[arg(long, value_name = "W", default_value = "wf")]
-    pub weighting: String,
+    #[arg(
+        long,
+        value_name = "W",
+        value_enum,
+        ignore_case = true,
+        default_value = "wf"
+    )]
+    pub weighting: WeightingArg,
     /// Realisation of the weighting: frequency (exact below Nyquist) or time (bilinear biquads).
-    #[arg(long, value_name = "D", default_value = "frequency")]
-    pub domain: String,
+    #[arg(long, value_name = "D", value_enum, default_value = "frequency")]
+    pub domain: DomainArg,
     /// Also print band RMS levels of the unweighted channels: octave or third-octave.
-    #[arg(long, value_name = "B")]
-    pub bands: Option<String>,
+    #[arg(long, value_name = "B", value_enum)]
+    pub bands: Option<BandsArg>,
     #[command(flatten)]
     pub prep: RecordArgs,
     /// Output format.
@@ -42,14 +112,8 @@ pub struct ComfortArgs {
 /// `searisk comfort`.
 pub fn run(a: &ComfortArgs) -> Result<String> {
     let r = a.prep.load(&a.record)?;
-    let w = Weighting::from_name(&a.weighting).ok_or_else(|| {
-        anyhow::anyhow!("--weighting {}: use wf, wk, wd, wc, we or wb", a.weighting)
-    })?;
-    let time_domain = match a.domain.as_str() {
-        "frequency" => false,
-        "time" => true,
-        d => bail!("--domain {d}: use frequency or time"),
-    };
+    let w = Weighting::from(a.weighting);
+    let time_domain = a.domain == DomainArg::Time;
     let chosen: Vec<_> = if a.channels.is_empty() {
         r.channels.iter().filter(|c| c.unit == "m/s2").collect()
     } else {
@@ -79,7 +143,7 @@ pub fn run(a: &ComfortArgs) -> Result<String> {
         "ISO 2631-1 weighting {:?} ({} domain); vdv = (int a_w^4 dt)^(1/4) m/s^1.75; msdv = (int a_w^2 dt)^(1/2) \
          m/s^1.5; msi = msdv/3 % as a fraction (Annex D, K_m = 1/3 [to verify]); mtvv = max 1 s running RMS",
         w,
-        a.domain
+        word(&a.domain)
     ));
     let mut t = Table::new(
         header(&extra),
@@ -97,12 +161,7 @@ pub fn run(a: &ComfortArgs) -> Result<String> {
     );
     let mut out = String::new();
     let mut band_table = None;
-    let bands = match a.bands.as_deref() {
-        None => None,
-        Some("octave") => Some(Bands::Octave),
-        Some("third-octave") => Some(Bands::ThirdOctave),
-        Some(b) => bail!("--bands {b}: use octave or third-octave"),
-    };
+    let bands = a.bands.map(Bands::from);
     if bands.is_some() {
         band_table = Some(Table::new(
             header(&extra),
@@ -125,7 +184,7 @@ pub fn run(a: &ComfortArgs) -> Result<String> {
         let e = exposure(&aw, r.fs);
         t.rows.push(vec![
             c.name.clone().into(),
-            a.weighting.clone().into(),
+            word(&a.weighting).into(),
             e.rms.into(),
             e.vdv.into(),
             e.msdv.into(),
@@ -156,4 +215,21 @@ pub fn run(a: &ComfortArgs) -> Result<String> {
         out.push_str(&bt.render(a.format)?);
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::ValueEnum;
+
+    #[test]
+    fn weighting_words_are_the_library_names() {
+        for w in WeightingArg::value_variants() {
+            assert_eq!(Weighting::from_name(&word(w)), Some(Weighting::from(*w)));
+        }
+        let words: Vec<String> = BandsArg::value_variants().iter().map(word).collect();
+        assert_eq!(words, ["octave", "third-octave"]);
+        let words: Vec<String> = DomainArg::value_variants().iter().map(word).collect();
+        assert_eq!(words, ["frequency", "time"]);
+    }
 }

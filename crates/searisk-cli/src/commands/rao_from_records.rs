@@ -2,9 +2,10 @@
 //! and a response channel of a measured record.
 
 use crate::cli::RecordArgs;
+use crate::commands::analyze::WindowArg;
 use crate::inputs;
 use crate::io::{header, Format, Table};
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::Args;
 use searisk::signal::transfer::{
     absolute_frequencies, encounter_frequency, h1, harmonic_fit, refer_to_amidships,
@@ -27,8 +28,8 @@ pub struct RaoFromRecordsArgs {
     #[arg(long, value_name = "N", default_value_t = 256)]
     pub nperseg: usize,
     /// Window: hann, flattop or boxcar.
-    #[arg(long, value_name = "W", default_value = "hann")]
-    pub window: String,
+    #[arg(long, value_name = "W", value_enum, default_value = "hann")]
+    pub window: WindowArg,
     /// Regular-wave run: fit amplitude and phase at one frequency by least squares instead of
     /// H1 (the `coherence` column then holds the fraction of the response variance the
     /// harmonic explains).
@@ -119,7 +120,7 @@ fn regular_fit(
 pub fn run(a: &RaoFromRecordsArgs) -> Result<String> {
     let r = a.prep.load(&a.record)?;
     let (x, y) = (r.channel(&a.wave)?, r.channel(&a.response)?);
-    let opt = WelchOptions::new(Window::from_name(&a.window).context("--window")?, a.nperseg);
+    let opt = WelchOptions::new(Window::from(a.window), a.nperseg);
     let mut t = if a.regular {
         let (f, h, explained) = regular_fit(&x.values, &y.values, r.fs, a.frequency_hz)?;
         vec![searisk::signal::transfer::TransferPoint {
