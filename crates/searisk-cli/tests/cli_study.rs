@@ -153,3 +153,114 @@ gm_t_m = [1.5, 3.0]
     let o = searisk(&["sweep", study.to_str().unwrap()], None);
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("grid.depth_m"));
 }
+
+/// The built-in ship file under another name and with another waterline breadth.
+fn other_base_ship() -> String {
+    std::fs::read_to_string(repo().join("ships/ssc3.toml"))
+        .unwrap()
+        .replace("name = \"SuperSeaCat 3\"", "name = \"Test Ferry\"")
+        .replace("breadth_waterline_m = 14.2", "breadth_waterline_m = 15.0")
+        .replace("displacement_t = 1239.4", "")
+}
+
+/// Every output file of `dir`, by name.
+fn outputs(dir: &Path) -> Vec<(String, String)> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| {
+            let p = e.unwrap().path();
+            let name = p.file_name().unwrap().to_string_lossy().into_owned();
+            (name, std::fs::read_to_string(&p).unwrap())
+        })
+        .collect()
+}
+
+#[test]
+fn parametric_study_on_another_base_ship_is_named_after_it() {
+    use searisk_cli::commands::study::{run_parametric, ParametricArgs, StudySea};
+    let dir = tempfile::tempdir().unwrap();
+    let args = ParametricArgs {
+        sea: StudySea {
+            hs: 2.5,
+            tp: 8.0,
+            gamma: 3.3,
+            spreading_n: 2,
+            long_crested: true,
+        },
+        out: dir.path().to_path_buf(),
+    };
+    run_parametric(&args, &other_base_ship()).unwrap();
+    let r = rows(&dir.path().join("results.csv"));
+    let name = r[0].len() - 1;
+    let names: std::collections::BTreeSet<&str> = r[1..].iter().map(|x| x[name].as_str()).collect();
+    assert_eq!(names.len(), 25);
+    // B 0.8 … 1.2 × 15 m, T 0.8 … 1.2 × 2.6 m.
+    assert!(names.contains("Test-Ferry_B12.00_T2.08") && names.contains("Test-Ferry_B18.00_T3.12"));
+    let files = outputs(dir.path());
+    for (f, text) in &files {
+        assert!(
+            !f.contains("SSC") && !text.contains("SSC") && !text.contains("SuperSeaCat"),
+            "{f} names the SuperSeaCat"
+        );
+    }
+    let text = |f: &str| &files.iter().find(|(n, _)| n == f).unwrap().1;
+    assert!(text("results.csv").contains("(Appendix 2): Test Ferry, B and T"));
+    assert!(text("map_vbm_40kn_head.svg").contains("Test Ferry variants: vbm"));
+    assert!(
+        text("rao_Test-Ferry_B12.00_T2.34.svg").contains("Test Ferry: B 12.00 m, T 2.34 m: RAOs")
+    );
+}
+
+#[test]
+fn sweep_titles_name_the_base_ship_and_the_swept_keys() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("ferry.toml"), other_base_ship()).unwrap();
+    let profile = std::fs::read_to_string(repo().join("profiles/irish-sea.toml")).unwrap();
+    std::fs::write(dir.path().join("p.toml"), profile).unwrap();
+    std::fs::copy(
+        repo().join("profiles/irish-sea-scatter.csv"),
+        dir.path().join("irish-sea-scatter.csv"),
+    )
+    .unwrap();
+    let study = dir.path().join("s.toml");
+    std::fs::write(
+        &study,
+        r#"
+[study]
+name = "t"
+ship = "ferry.toml"
+profiles = ["p.toml"]
+loss_of_control = "off"
+speeds_kn = [20.0]
+headings_deg = [180.0]
+[grid]
+draught_m = [2.4, 2.8]
+gm_t_m = [1.5, 3.0]
+"#,
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    let o = searisk(
+        &[
+            "sweep",
+            study.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let files = outputs(&out);
+    let text = |f: &str| &files.iter().find(|(n, _)| n == f).unwrap().1;
+    assert!(text("pareto.svg").contains("t: Test Ferry variants over draught_m x gm_t_m"));
+    for f in ["map_risk.svg", "map_cost.svg"] {
+        assert!(text(f).contains("Test Ferry variants: "), "{f}");
+        assert!(
+            text(f).contains("draught_m") && text(f).contains("gm_t_m"),
+            "{f}"
+        );
+    }
+    for (f, text) in &files {
+        assert!(!text.contains("SuperSeaCat"), "{f} names the SuperSeaCat");
+    }
+}

@@ -79,19 +79,30 @@ fn sea_line(s: &StudySea) -> String {
 /// `searisk study`.
 pub fn run(c: &StudyCommand) -> Result<String> {
     let StudyCommand::Ssc3Parametric(a) = c;
+    run_parametric(a, searisk::ship::SSC3_TOML)
+}
+
+/// The parametric study on the base ship file `base_toml` (the command uses the built-in
+/// SuperSeaCat 3): the variants' names, the titles and the map axes all come from the base ship
+/// (docs/decisions.md#d-rc-12 for how the variants are made).
+pub fn run_parametric(a: &ParametricArgs, base_toml: &str) -> Result<String> {
+    let base = searisk::study::base_file(base_toml)?;
+    let ship_name = base.ship.name.trim().to_string();
     let state = sea(
         a.sea.hs,
         a.sea.tp,
         a.sea.gamma,
         (!a.sea.long_crested).then_some(a.sea.spreading_n),
     )?;
-    let vs = parametric::variants(searisk::ship::SSC3_TOML)?;
+    let vs = parametric::variants(base_toml)?;
     let grid = FrequencyGrid::default_grid();
     let b = crate::progress::bar(vs.len() as u64, "parametric study variants");
     let res = parametric::run(&vs, &state, &grid, &|d, _| b.set_position(d as u64))?;
     b.finish_and_clear();
     let extra = [
-        "the report's parametric study (Appendix 2): SuperSeaCat 3, B and T at -20, -10, 0, +10, +20 %, CoG and k_yy kept, k_xx = 0.4 B".into(),
+        format!(
+            "the report's parametric study (Appendix 2): {ship_name}, B and T at -20, -10, 0, +10, +20 %, CoG and k_yy kept, k_xx = 0.4 B"
+        ),
         sea_line(&a.sea),
     ];
     // The varied ship-file keys first (the column names of docs/risk.md, Design studies), the
@@ -151,10 +162,17 @@ pub fn run(c: &StudyCommand) -> Result<String> {
             }
         }
     }
-    // Maps over B × T at 40 kn in head seas, and the RAOs of SSC13-23 (the report's figures).
+    // Maps over B × T at 40 kn in head seas, and the RAOs of the variant at −20 % B, −10 % T
+    // (SSC13-23, the report's figures).
     let (fb, ft): (Vec<f64>, Vec<f64>) = (
-        parametric::FACTORS.iter().map(|f| 14.2 * f).collect(),
-        parametric::FACTORS.iter().map(|f| 2.6 * f).collect(),
+        parametric::FACTORS
+            .iter()
+            .map(|f| base.ship.breadth_waterline_m * f)
+            .collect(),
+        parametric::FACTORS
+            .iter()
+            .map(|f| base.ship.draught_m * f)
+            .collect(),
     );
     let head = HEADINGS_DEG.len() - 1;
     let map = |col: usize| -> Result<String> {
@@ -162,10 +180,7 @@ pub fn run(c: &StudyCommand) -> Result<String> {
             .map(|it| (0..5).map(|ib| res[ib * 5 + it][1][head][col]).collect())
             .collect();
         plot::heatmap(
-            &format!(
-                "SuperSeaCat 3 variants: {} at 40 kn, head seas",
-                COLUMNS[col]
-            ),
+            &format!("{ship_name} variants: {} at 40 kn, head seas", COLUMNS[col]),
             ("breadth_waterline_m", "draught_m"),
             &fb,
             &ft,
@@ -188,18 +203,15 @@ pub fn run(c: &StudyCommand) -> Result<String> {
             });
         }
     }
+    let rao_file = format!("rao_{}.svg", v1323.name);
     let files = vec![
         ("results.csv", t.csv()?),
         ("raos.csv", raos.csv()?),
         ("map_vert_acc_fp_40kn_head.svg", map(4)?),
         ("map_vbm_40kn_head.svg", map(6)?),
         (
-            "rao_SSC13-23.svg",
-            plot::panels(
-                "SSC13-23 (B 13.68 m, T 2.36 m in the report): RAOs",
-                &panels,
-                4,
-            )?,
+            rao_file.as_str(),
+            plot::panels(&format!("{}: RAOs", v1323.title), &panels, 4)?,
         ),
     ];
     let out = format!(

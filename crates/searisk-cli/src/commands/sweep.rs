@@ -160,7 +160,13 @@ pub fn run(a: &SweepArgs) -> Result<String> {
         files.push((
             format!("pareto{suffix}.svg"),
             plot::pareto(
-                &format!("{}: risk against cost on {}", st.name, p.name),
+                &format!(
+                    "{}: {} variants over {}, risk against cost on {}",
+                    st.name,
+                    base.ship.name.trim(),
+                    keys.join(" x "),
+                    p.name
+                ),
                 &points,
                 &front,
             )?,
@@ -188,8 +194,10 @@ pub fn run(a: &SweepArgs) -> Result<String> {
                     format!("map_{name}{suffix}.svg"),
                     plot::heatmap(
                         &format!(
-                            "{name} per year over {} x {} (other keys at their first value)",
-                            keys[0], keys[1]
+                            "{} variants: {name} per year over {} x {} (other keys at their first value)",
+                            base.ship.name.trim(),
+                            keys[0],
+                            keys[1]
                         ),
                         (keys[0], keys[1]),
                         xs,
