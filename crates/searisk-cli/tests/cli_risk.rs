@@ -211,9 +211,10 @@ fn scatter_prints_the_builtin_climate_summing_to_one() {
             top[2]
         );
     }
+    // An unknown name is a usage error listing the built-in diagrams.
     let o = searisk(&["scatter", "--builtin", "nowhere"]);
     let (_, e) = out(&o);
-    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(o.status.code(), Some(2));
     assert!(e.contains("iacs-north-atlantic, dnv-north-atlantic"), "{e}");
 }
 
