@@ -3,7 +3,8 @@
 
 use searisk::criteria::check::Plan;
 use searisk::criteria::operability::{
-    limiting_hs, operability_grid, percentage_operability, PeriodRule, SeaModel, HS_BRACKET,
+    limiting_hs, operability_grid, percentage_operability, Climate, OperatingPattern, PeriodRule,
+    SeaModel, HS_BRACKET,
 };
 use searisk::criteria::sets::CriteriaSet;
 use searisk::ship::SSC3_TOML;
@@ -107,9 +108,23 @@ fn percentage_operability_weights_the_scatter_diagram() {
     let grid = FrequencyGrid::simpson(0.05, 4.0, 200).unwrap();
     let speeds = [knots_to_ms(38.0)];
     let headings = [180f64.to_radians(), 90f64.to_radians()];
+    let percentage = |s: &Scatter, w: &[f64]| {
+        let climate = Climate {
+            scatter: s,
+            gamma: 3.3,
+            spreading: None,
+            grid: &grid,
+        };
+        let pattern = OperatingPattern {
+            speeds: &speeds,
+            headings: &headings,
+            heading_weights: w,
+        };
+        percentage_operability(&ship, &set, &climate, &pattern)
+    };
     let run = |cells: &[RawCell], w: &[f64]| {
         let s = Scatter::new("test", cells.to_vec()).unwrap();
-        percentage_operability(&ship, &set, &s, 3.3, None, &grid, &speeds, &headings, w).unwrap()[0]
+        percentage(&s, w).unwrap()[0]
     };
     let calm = [RawCell {
         hs_m: 0.1,
@@ -140,18 +155,6 @@ fn percentage_operability_weights_the_scatter_diagram() {
     ];
     assert!((run(&huge, &[1.0, 0.0]) - 0.75).abs() < 1e-12);
     let both = Scatter::new("test", both).unwrap();
-    let err = percentage_operability(
-        &ship,
-        &set,
-        &both,
-        3.3,
-        None,
-        &grid,
-        &speeds,
-        &headings,
-        &[1.0],
-    )
-    .unwrap_err()
-    .to_string();
+    let err = percentage(&both, &[1.0]).unwrap_err().to_string();
     assert!(err.contains("heading weights"), "{err}");
 }

@@ -3,7 +3,9 @@
 
 use searisk::seakeeping::{Quantity, ResponseId};
 use searisk::ship::SSC3_TOML;
-use searisk::signal::fit::{calibrate_roll_damping, estimate_sea, MeasuredChannel, SeaSearch};
+use searisk::signal::fit::{
+    calibrate_roll_damping, estimate_sea, Condition, MeasuredChannel, SeaSearch,
+};
 use searisk::signal::simulate::{simulate, SimulationSpec};
 use searisk::signal::{welch, WelchOptions, Window};
 use searisk::statistics::{FrequencyGrid, SeaState};
@@ -109,6 +111,12 @@ fn roll_damping_is_calibrated_from_a_roll_record() {
     let (df, p) = band_powers(&series[0], spec.fs);
     ship.roll.damping_fraction = 0.05;
     let grid = FrequencyGrid::simpson(0.2, 2.5, 400).unwrap();
-    let mu = calibrate_roll_damping(&ship, &p, df, &sea, &grid, spec.speed, spec.heading).unwrap();
+    let condition = Condition {
+        sea: &sea,
+        grid: &grid,
+        speed: spec.speed,
+        heading: spec.heading,
+    };
+    let mu = calibrate_roll_damping(&ship, &p, df, &condition).unwrap();
     assert!((mu - 0.12).abs() < 0.03, "μ = {mu}");
 }

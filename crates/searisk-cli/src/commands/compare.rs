@@ -7,7 +7,7 @@ use crate::plot::{self, Panel, Series};
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use searisk::seakeeping::{Quantity, ResponseId};
-use searisk::signal::fit::{binned_power, calibrate_roll_damping};
+use searisk::signal::fit::{binned_power, calibrate_roll_damping, Condition};
 use searisk::signal::transfer::absolute_frequencies;
 use searisk::signal::{welch, WelchOptions, Window};
 use searisk::statistics::SeaState;
@@ -107,15 +107,13 @@ pub fn run(a: &CompareArgs) -> Result<String> {
         else {
             bail!("--calibrate-roll: the record has no `roll` channel");
         };
-        let mu = calibrate_roll_damping(
-            &m.ship,
-            &roll.1.power,
-            m.bins.df,
-            &sea,
-            &m.grid,
-            m.speed,
-            beta,
-        )?;
+        let condition = Condition {
+            sea: &sea,
+            grid: &m.grid,
+            speed: m.speed,
+            heading: beta,
+        };
+        let mu = calibrate_roll_damping(&m.ship, &roll.1.power, m.bins.df, &condition)?;
         extra.push(format!(
             "roll damping calibrated to the record: fraction of critical {mu:.4} (was {})",
             m.ship.roll.damping_fraction
@@ -125,7 +123,13 @@ pub fn run(a: &CompareArgs) -> Result<String> {
     }
     extra.push(crate::commands::common::roll_header(&m.ship));
     let responses: Vec<ResponseId> = m.channels.iter().map(|c| c.1.response).collect();
-    let predicted = binned_power(&m.ship, &responses, &sea, &m.grid, m.speed, beta, m.bins);
+    let condition = Condition {
+        sea: &sea,
+        grid: &m.grid,
+        speed: m.speed,
+        heading: beta,
+    };
+    let predicted = binned_power(&m.ship, &responses, &condition, m.bins);
     let mut t = Table::new(
         header(&extra),
         &[

@@ -6,7 +6,8 @@ use std::path::PathBuf;
 use anyhow::{ensure, Context, Result};
 use clap::Args;
 use searisk::criteria::operability::{
-    operability_grid, percentage_operability, OperabilityGrid, PeriodRule, SeaModel, HS_BRACKET,
+    operability_grid, percentage_operability, Climate, OperabilityGrid, OperatingPattern,
+    PeriodRule, SeaModel, HS_BRACKET,
 };
 use searisk::criteria::sets::CriteriaSet;
 use searisk::error::require_in;
@@ -297,16 +298,21 @@ pub fn run(a: &OperabilityArgs) -> Result<String> {
         } else {
             a.heading_weights.clone()
         };
+        let headings = study.headings();
         let p = percentage_operability(
             &study.ship,
             &study.set,
-            cells,
-            study.sea.gamma,
-            study.sea.spreading,
-            &study.sea.grid,
-            &study.speeds,
-            &study.headings(),
-            &weights,
+            &Climate {
+                scatter: cells,
+                gamma: study.sea.gamma,
+                spreading: study.sea.spreading,
+                grid: &study.sea.grid,
+            },
+            &OperatingPattern {
+                speeds: &study.speeds,
+                headings: &headings,
+                heading_weights: &weights,
+            },
         )?;
         let mut extra = study.header();
         extra.push(format!(

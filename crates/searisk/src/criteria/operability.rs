@@ -210,24 +210,53 @@ fn grid_of_limits(
     })
 }
 
+/// The wave climate of [`percentage_operability`]: a scatter diagram (validated and normalised by
+/// [`Scatter::new`]), the JONSWAP γ and spreading of its sea states, and the frequency grid.
+#[derive(Debug, Clone, Copy)]
+pub struct Climate<'a> {
+    /// The scatter diagram.
+    pub scatter: &'a Scatter,
+    /// JONSWAP γ of every cell.
+    pub gamma: f64,
+    /// Spreading (`None`: long-crested).
+    pub spreading: Option<Spreading>,
+    /// Frequency grid of the transfer functions.
+    pub grid: &'a FrequencyGrid,
+}
+
+/// How the ship meets the climate: speeds [m/s], headings β [rad] and one weight per heading
+/// (normalised here).
+#[derive(Debug, Clone, Copy)]
+pub struct OperatingPattern<'a> {
+    /// Speeds [m/s].
+    pub speeds: &'a [f64],
+    /// Headings [rad].
+    pub headings: &'a [f64],
+    /// Weight of each heading (≥ 0, not all zero).
+    pub heading_weights: &'a [f64],
+}
+
 /// Percentage operability at each speed, as fractions 0–1: the probability that every criterion
-/// is met, over the scatter diagram (validated and normalised by [`Scatter::new`]) and the
-/// heading distribution `heading_weights` (one weight
-/// per heading of `headings`, normalised here). For each distinct T_z the limiting H_s is found
-/// at fixed T_p = T_z/(T_z/T_p)(γ) (DNV-RP-C205), and a cell is operable when its H_s does not
-/// exceed it.
-#[allow(clippy::too_many_arguments)]
+/// is met, over the climate's scatter diagram and the pattern's heading distribution. For each
+/// distinct T_z the limiting H_s is found at fixed T_p = T_z/(T_z/T_p)(γ) (DNV-RP-C205), and a
+/// cell is operable when its H_s does not exceed it.
 pub fn percentage_operability(
     ship: &Ship,
     set: &CriteriaSet,
-    scatter: &Scatter,
-    gamma: f64,
-    spreading: Option<Spreading>,
-    grid: &FrequencyGrid,
-    speeds: &[f64],
-    headings: &[f64],
-    heading_weights: &[f64],
+    climate: &Climate<'_>,
+    pattern: &OperatingPattern<'_>,
 ) -> Result<Vec<f64>> {
+    let Climate {
+        scatter,
+        gamma,
+        spreading,
+        grid,
+    } = *climate;
+    let OperatingPattern {
+        speeds,
+        headings,
+        heading_weights,
+    } = *pattern;
     if heading_weights.len() != headings.len() {
         return Err(crate::Error::Inconsistent(format!(
             "{} heading weights for {} headings",

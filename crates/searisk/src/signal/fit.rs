@@ -55,16 +55,33 @@ pub struct Bins {
     pub n: usize,
 }
 
-/// Predicted band powers of each response on the bins, at speed V [m/s] and heading ν [rad].
+/// The condition a prediction is held in: the sea, the frequency grid of the transfer
+/// functions, and the ship's speed V [m/s] and heading ν [rad] to the main wave direction.
+#[derive(Debug, Clone, Copy)]
+pub struct Condition<'a> {
+    /// The sea state.
+    pub sea: &'a SeaState,
+    /// Frequency grid of the predictions.
+    pub grid: &'a FrequencyGrid,
+    /// Speed V [m/s].
+    pub speed: f64,
+    /// Heading ν [rad] (180° head seas).
+    pub heading: f64,
+}
+
+/// Predicted band powers of each response on the bins in the condition.
 pub fn binned_power(
     ship: &Ship,
     responses: &[ResponseId],
-    sea: &SeaState,
-    grid: &FrequencyGrid,
-    speed: f64,
-    heading: f64,
+    condition: &Condition<'_>,
     bins: Bins,
 ) -> Vec<Vec<f64>> {
+    let Condition {
+        sea,
+        grid,
+        speed,
+        heading,
+    } = *condition;
     let (df, nbins) = (bins.df, bins.n);
     let model = ResponseModel::new(ship);
     let positions: Vec<Position> = responses.iter().map(|r| r.position(ship)).collect();
@@ -198,15 +215,14 @@ pub fn estimate_sea(
     let nbins = measured.iter().map(|m| m.power.len()).max().unwrap_or(0);
     let responses: Vec<ResponseId> = measured.iter().map(|m| m.response).collect();
     let eval = |tp: f64, beta: f64| -> Result<(f64, f64)> {
-        let p = binned_power(
-            ship,
-            &responses,
-            &sea_state(search, tp)?,
-            &search.grid,
+        let sea = sea_state(search, tp)?;
+        let condition = Condition {
+            sea: &sea,
+            grid: &search.grid,
             speed,
-            beta,
-            Bins { df, n: nbins },
-        );
+            heading: beta,
+        };
+        let p = binned_power(ship, &responses, &condition, Bins { df, n: nbins });
         Ok(misfit(measured, &p))
     };
     let zero = misfit(measured, &vec![vec![0.0; nbins]; measured.len()]).1;
@@ -252,10 +268,7 @@ pub fn calibrate_roll_damping(
     ship: &Ship,
     measured_roll: &[f64],
     df: f64,
-    sea: &SeaState,
-    grid: &FrequencyGrid,
-    speed: f64,
-    heading: f64,
+    condition: &Condition<'_>,
 ) -> Result<f64> {
     let roll = [ResponseId {
         quantity: crate::seakeeping::Quantity::Roll,
@@ -267,10 +280,7 @@ pub fn calibrate_roll_damping(
         let p = binned_power(
             &s,
             &roll,
-            sea,
-            grid,
-            speed,
-            heading,
+            condition,
             Bins {
                 df,
                 n: measured_roll.len(),
