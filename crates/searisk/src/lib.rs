@@ -21,12 +21,21 @@
 //!   Re{aΦe^{i|ϖ|t}} for the wave elevation a cos|ϖ|t at amidships.
 //!
 //! ```
-//! use searisk::{Ship, seakeeping::{Position, ResponseModel, Quantity}};
-//! let ship = Ship::from_toml(searisk::ship::SSC3_TOML).unwrap();
+//! use searisk::prelude::*;
+//! # fn main() -> searisk::Result<()> {
+//! let ship = Ship::from_toml(SSC3_TOML)?;
 //! let model = ResponseModel::new(&ship);
 //! let r = model.evaluate(0.8, 19.5, std::f64::consts::PI); // ω, V [m/s], β [rad]
 //! let heave = r.value(Quantity::Heave, &Position::default()).norm(); // m per m of wave amplitude
 //! assert!(heave > 0.0 && heave < 2.0);
+//!
+//! // Statistics in a short-crested JONSWAP sea (H_s 2.5 m, T_p 8 s), and their JSON.
+//! let sea = SeaState::new(Spectrum::jonswap(2.5, Period::Peak(8.0), 3.3)?, Some(Spreading::cos_n(2)?));
+//! assert!(sea.spectrum().hs() == 2.5 && sea.directions() > 1);
+//! let json = serde_json::to_string(&sea).expect("every input and result type serialises");
+//! assert!(json.contains("\"hs\":2.5"));
+//! # Ok(())
+//! # }
 //! ```
 
 pub mod broaching;
@@ -45,6 +54,19 @@ pub mod units;
 pub mod waves;
 
 pub use error::{Error, Result};
+
+/// The types most programs need, for `use searisk::prelude::*;`.
+pub mod prelude {
+    pub use crate::criteria::sets::CriteriaSet;
+    pub use crate::error::{Error, ErrorKind, Result};
+    pub use crate::hull::Hull;
+    pub use crate::seakeeping::{FrequencyResponse, Position, Quantity, ResponseId, ResponseModel};
+    pub use crate::ship::{Ship, ShipFile, SSC3_TOML};
+    pub use crate::statistics::{summarize, FrequencyGrid, SeaState, ShortTerm, StatRow};
+    pub use crate::waves::spectrum::Period;
+    pub use crate::waves::{Scatter, Spectrum, Spreading};
+    pub use num_complex::Complex64;
+}
 /// Complex amplitudes of transfer functions (re-exported from num-complex).
 pub use num_complex::Complex64;
 pub use ship::Ship;

@@ -375,7 +375,7 @@ pub fn run(a: &BroachArgs) -> Result<String> {
 fn trace_csv(
     l: &Loaded,
     case: &WaveCase,
-    tr: &searisk::broaching::integrate::Trajectory<8>,
+    tr: &searisk::broaching::Trajectory<8>,
 ) -> Result<String> {
     let mut t = Table::new(
         header(&[
@@ -415,7 +415,7 @@ fn trace_csv(
 fn trace_svg(
     title: &str,
     case: &WaveCase,
-    tr: &searisk::broaching::integrate::Trajectory<8>,
+    tr: &searisk::broaching::Trajectory<8>,
 ) -> Result<String> {
     let series = |label: &str, f: &dyn Fn(&[f64; 8]) -> f64| Series {
         label: label.into(),

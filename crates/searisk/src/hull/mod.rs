@@ -20,12 +20,22 @@ use crate::error::{Error, Result};
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Hull {
     /// Sections, sorted by x.
-    pub sections: Vec<Section>,
+    pub(crate) sections: Vec<Section>,
     /// Design draught T [m] above the baseline.
-    pub draught: f64,
+    pub(crate) draught: f64,
 }
 
 impl Hull {
+    /// The sections, sorted by x (forward).
+    pub fn sections(&self) -> &[Section] {
+        &self.sections
+    }
+
+    /// The design draught T [m] above the baseline.
+    pub fn draught(&self) -> f64 {
+        self.draught
+    }
+
     /// A hull from sections (sorted here); at least 3 sections with distinct x.
     pub fn new(mut sections: Vec<Section>, draught: f64) -> Result<Self> {
         if sections.len() < 3 {
