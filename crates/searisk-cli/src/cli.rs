@@ -4,10 +4,9 @@
 //! Exit codes: 0 success; 1 bad input or a numerical failure (the message names the field, the
 //! value and the allowed range); 2 usage error (unknown option, malformed argument).
 
-use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Args, Parser, Subcommand};
+use clap::{Parser, Subcommand};
 
 use crate::commands;
 
@@ -104,70 +103,6 @@ pub enum Command {
     Sweep(commands::sweep::SweepArgs),
 }
 
-/// The sea state's period: exactly one of --tp, --tz, --ts.
-#[derive(Args, Debug, Clone)]
-#[group(required = true, multiple = false)]
-pub struct PeriodArgs {
-    /// Peak period T_p [s].
-    #[arg(long, value_name = "T")]
-    pub tp: Option<f64>,
-    /// Zero up-crossing period T_z [s].
-    #[arg(long, value_name = "T")]
-    pub tz: Option<f64>,
-    /// Mean period T_S = T₁ [s] (the report's generalized JONSWAP parameter).
-    #[arg(long, value_name = "T")]
-    pub ts: Option<f64>,
-}
-
-/// Ship, speed and heading, shared by `rao` and `stats`.
-#[derive(Args, Debug, Clone)]
-pub struct ConditionArgs {
-    /// Ship file (TOML; see docs/ship-file.md).
-    #[arg(long, value_name = "FILE")]
-    pub ship: PathBuf,
-    /// Ship speed [kn], 0 up to Froude number 1.0.
-    #[arg(long, value_name = "V")]
-    pub speed_kn: f64,
-    /// Heading β [deg]: 180 head seas, 90 beam seas (waves from starboard), 0 following seas
-    /// (0–360; vertical responses on the centreline are port/starboard symmetric, roll changes
-    /// sign).
-    #[arg(long, value_name = "BETA")]
-    pub heading_deg: f64,
-    /// Points (names from the ship file) for point quantities; default all points.
-    #[arg(long = "point", value_name = "NAME")]
-    pub points: Vec<String>,
-    #[command(flatten)]
-    pub roll: RollArgs,
-}
-
-/// Roll damping override, shared by the commands that compute roll.
-#[derive(Args, Debug, Clone)]
-pub struct RollArgs {
-    /// Viscous roll damping as a fraction MU of critical, 0–1, added to the Frank-fit potential
-    /// damping (R9). Default: the ship file's [roll] damping_fraction, else 0.05 (a cautious
-    /// value from roll-decay experience; see docs/ship-file.md).
-    #[arg(long, value_name = "MU")]
-    pub roll_damping_fraction: Option<f64>,
-}
-
-/// One sea state, shared by `stats` and `criteria`.
-#[derive(Args, Debug, Clone)]
-pub struct SeaArgs {
-    /// Significant wave height H_s [m].
-    #[arg(long, value_name = "H")]
-    pub hs: f64,
-    /// Sea-state period: --tp selects the DNV JONSWAP; --ts or --tz the report's generalized
-    /// JONSWAP (eq. 6.6 converts T_z).
-    #[command(flatten)]
-    pub period: PeriodArgs,
-    /// Peak enhancement factor γ, 1 to 6.
-    #[arg(long, value_name = "G", default_value_t = 3.3)]
-    pub gamma: f64,
-    /// cosⁿ spreading exponent (even, 2–100): short-crested seas. Long-crested when omitted.
-    #[arg(long, value_name = "N")]
-    pub spreading_n: Option<i64>,
-}
-
 /// Parses the arguments, runs the subcommand and prints its output.
 pub fn run() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -238,28 +173,4 @@ fn usage_error(e: clap::Error) -> ExitCode {
     } else {
         ExitCode::from(e.exit_code().clamp(0, 255) as u8)
     }
-}
-/// Record preparation shared by the record commands.
-#[derive(Args, Debug, Clone)]
-pub struct RecordArgs {
-    /// Resample to this frequency [Hz] by linear interpolation (needed for non-uniform time
-    /// stamps).
-    #[arg(long, value_name = "HZ")]
-    pub resample: Option<f64>,
-    /// Keep samples from this time [s].
-    #[arg(long, value_name = "S")]
-    pub start: Option<f64>,
-    /// Keep samples up to this time [s].
-    #[arg(long, value_name = "S")]
-    pub end: Option<f64>,
-    /// Remove each channel's least-squares line before the analysis (Welch also removes each
-    /// segment's mean, as scipy's default detrend "constant").
-    #[arg(long)]
-    pub detrend_linear: bool,
-    /// Model scale λ: Froude-scale the record to full scale (time × √λ, lengths × λ, …).
-    #[arg(long, value_name = "LAMBDA")]
-    pub scale: Option<f64>,
-    /// With --scale: the model was tested in fresh water (forces × 1025/1000).
-    #[arg(long)]
-    pub fresh_water: bool,
 }

@@ -9,7 +9,7 @@ use searisk::waves::{Spectrum, Spreading};
 use searisk::Ship;
 
 use crate::args::SpectrumKind;
-use crate::cli::{PeriodArgs, SeaArgs};
+use crate::args::{PeriodArgs, SeaArgs};
 use searisk::statistics::SeaState;
 
 /// Reads and validates a ship file; errors name the file.

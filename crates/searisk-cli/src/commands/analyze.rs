@@ -8,7 +8,7 @@ use clap::Args;
 use searisk::signal::crossing::zero_crossings;
 use searisk::signal::{welch, WelchOptions, Window};
 
-use crate::cli::RecordArgs;
+use crate::args::RecordArgs;
 use crate::io::records::{read_record, Record};
 use crate::io::{header, write_files, Format, Table};
 use crate::plot::{self, Panel, Series};

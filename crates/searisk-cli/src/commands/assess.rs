@@ -15,7 +15,7 @@ use searisk::waves::{Spectrum, Spreading};
 use searisk::Ship;
 
 use crate::args::OmegaRange;
-use crate::cli::RollArgs;
+use crate::args::RollArgs;
 use crate::commands::common::{is, push_stat_rows, roll_header, sea_header};
 use crate::commands::operability::Study;
 use crate::commands::rao::{rao_cells, RAO_COLUMNS};

@@ -11,7 +11,7 @@ use searisk::signal::human::{
 };
 use searisk::signal::{welch, WelchOptions, Window};
 
-use crate::cli::RecordArgs;
+use crate::args::RecordArgs;
 use crate::io::{header, Format, Table};
 
 /// The ISO 2631-1 / BS 6841 frequency weightings of `--weighting`.

@@ -11,7 +11,7 @@ use searisk::statistics::{FrequencyGrid, ShortTerm};
 use searisk::Ship;
 
 use crate::args::OmegaRange;
-use crate::cli::{RollArgs, SeaArgs};
+use crate::args::{RollArgs, SeaArgs};
 use crate::commands::common::{point_name, roll_header, sea_header};
 use crate::inputs::{self};
 use crate::io::{header, Format, Table};

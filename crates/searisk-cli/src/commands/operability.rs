@@ -16,7 +16,7 @@ use searisk::statistics::FrequencyGrid;
 use searisk::Ship;
 
 use crate::args::OmegaRange;
-use crate::cli::RollArgs;
+use crate::args::RollArgs;
 use crate::commands::common::roll_header;
 use crate::inputs::{self};
 use crate::io::scatter::read_scatter;

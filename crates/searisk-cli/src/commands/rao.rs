@@ -1,7 +1,7 @@
 //! `searisk rao`: transfer functions per metre of wave amplitude at one speed and heading.
 
+use crate::args::ConditionArgs;
 use crate::args::OmegaSteps;
-use crate::cli::ConditionArgs;
 use crate::commands::common::{point_name, roll_header};
 use crate::inputs;
 use crate::io::Format;

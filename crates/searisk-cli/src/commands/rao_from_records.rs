@@ -1,7 +1,7 @@
 //! `searisk rao-from-records`: the H1 transfer function and coherence between a wave channel
 //! and a response channel of a measured record.
 
-use crate::cli::RecordArgs;
+use crate::args::RecordArgs;
 use crate::commands::analyze::WindowArg;
 use crate::inputs;
 use crate::io::{header, Format, Table};

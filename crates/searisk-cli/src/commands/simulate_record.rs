@@ -1,6 +1,6 @@
 //! `searisk simulate-record`: a synthetic trial record through the closed-form transfer functions.
 
-use crate::cli::RollArgs;
+use crate::args::RollArgs;
 use crate::commands::trial::*;
 use crate::inputs::{self};
 use crate::io::write_atomic;

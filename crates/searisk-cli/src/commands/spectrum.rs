@@ -1,7 +1,7 @@
 //! `searisk spectrum`: a wave spectrum S(ω) on a frequency grid.
 
+use crate::args::PeriodArgs;
 use crate::args::{OmegaSteps, SpectrumKind};
-use crate::cli::PeriodArgs;
 use crate::inputs;
 use crate::io::Format;
 use crate::io::{header, Table};

@@ -1,7 +1,7 @@
 //! `searisk stats`: short-term statistics in one sea state.
 
 use crate::args::OmegaRange;
-use crate::cli::{ConditionArgs, SeaArgs};
+use crate::args::{ConditionArgs, SeaArgs};
 use crate::commands::common::{push_stat_rows, roll_header, sea_header, MSI_NOTE};
 use crate::inputs;
 use crate::io::Format;

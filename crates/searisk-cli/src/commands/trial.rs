@@ -13,8 +13,8 @@ use searisk::statistics::FrequencyGrid;
 use searisk::Ship;
 
 use crate::args::OmegaRange;
-use crate::cli::RecordArgs;
-use crate::cli::RollArgs;
+use crate::args::RecordArgs;
+use crate::args::RollArgs;
 use crate::inputs::{self};
 use crate::io::records::Record;
 
