@@ -102,6 +102,13 @@ pub const MAX_VALUE: f64 = 1e100;
 /// The most samples per channel after resampling (a 1 kHz record of 5.5 hours).
 pub const MAX_SAMPLES: usize = 20_000_000;
 
+/// The most values after resampling, over all channels and the time axis together: 5·10⁷
+/// (400 MB), what the largest record file holds ([`crate::io::RECORD_FILE_LIMIT`], about 50
+/// million values), so that resampling never makes a record larger than one that could be read.
+/// [`MAX_SAMPLES`] alone bounds one channel: a file of a few hundred bytes with many channels
+/// over a long span would otherwise resample into any amount of memory.
+pub const MAX_RESAMPLED_VALUES: usize = 50_000_000;
+
 /// Parses a record from CSV text; `source` names it in errors. `resample`: a new sampling
 /// frequency [Hz] (linear interpolation), which also accepts non-uniform time stamps.
 pub fn parse_record(text: &str, source: &str, resample: Option<f64>) -> Result<Record> {
@@ -202,6 +209,13 @@ pub fn parse_record(text: &str, source: &str, resample: Option<f64>) -> Result<R
                 "--resample {fs_new}: {m:e} samples over the record's {} s; at most {MAX_SAMPLES} \
                  per channel (a lower frequency, or --start/--end)",
                 time[n - 1] - time[0]
+            );
+            let values = m * (specs.len() + 1) as f64;
+            ensure!(
+                values <= MAX_RESAMPLED_VALUES as f64,
+                "--resample {fs_new}: {m:e} samples × {} channels and the time axis = {values:e} \
+                 values; at most {MAX_RESAMPLED_VALUES} in all (a lower frequency, or fewer channels)",
+                specs.len()
             );
             let m = m as usize;
             let new_t: Vec<f64> = (0..m).map(|i| time[0] + i as f64 / fs_new).collect();
@@ -375,6 +389,37 @@ mod tests {
         assert!(err(&text.replace("0.15,0.2", "0.17,0.2")).contains("--resample"));
         let r = parse_record(&text.replace("0.15,0.2", "0.17,0.2"), "t.csv", Some(10.0)).unwrap();
         assert_eq!(r.channels[0].values.len(), 5);
+    }
+
+    /// Found while fuzzing (fuzz/, target `record`, a hand-made input: libFuzzer's own 10⁶ runs
+    /// did not reach it): 40 channels over 595 000 s resampled at 32 Hz are 19 million samples
+    /// each, under [`MAX_SAMPLES`], but 6 GB in all from a file of under 1 KB. The total is now
+    /// checked before anything is allocated.
+    #[test]
+    fn resampling_is_bounded_over_all_channels() {
+        let k = 40;
+        let mut text = String::from("time_s");
+        for i in 0..k {
+            text += &format!(",c{i}[m]");
+        }
+        for j in 0..8 {
+            text += &format!("\n{}{}", j * 85_000, ",0".repeat(k));
+        }
+        let e = parse_record(&text, "t.csv", Some(32.0))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("--resample 32")
+                && e.contains("40 channels")
+                && e.contains("at most 50000000"),
+            "{e}"
+        );
+        // One channel at 1 kHz over the same span meets the per-channel limit first.
+        let one: String = (0..8).map(|j| format!("{},0\n", j * 85_000)).collect();
+        let e = parse_record(&format!("time_s,a[m]\n{one}"), "t.csv", Some(1e3))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("at most 20000000 per channel"), "{e}");
     }
 
     #[test]
