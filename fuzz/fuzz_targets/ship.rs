@@ -1,0 +1,10 @@
+//! Ship files: `Ship::from_toml` must return Ok or Err on any UTF-8 text, never panic.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    if let Ok(text) = std::str::from_utf8(data) {
+        let _ = searisk::Ship::from_toml(text);
+    }
+});
