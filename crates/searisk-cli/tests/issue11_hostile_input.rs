@@ -377,3 +377,176 @@ fn issue11_exit_codes_follow_the_kind_of_error() {
     assert_eq!(run("a:0.5:0.1").status.code(), Some(2));
     assert_eq!(searisk(&["rao", "--no-such-option"]).status.code(), Some(2));
 }
+
+/// Each numeric option of each command, given NaN, is refused (exit 1 or 2) without a panic: the
+/// class behind `--threshold heave:nan` (a black-box sweep of these options with NaN, ±inf, −1, 0,
+/// ±1e308, 1e-308 and 1e12 found no NaN in any output; `rao-from-records` ignored a NaN speed
+/// and heading when no probe position was given).
+#[test]
+fn issue11_every_numeric_option_refuses_nan() {
+    let dir = tempfile::tempdir().unwrap();
+    let rec = head_sea_record(dir.path());
+    let ship = repo_ssc3();
+    let out = dir.path().join("out").to_string_lossy().into_owned();
+    let cases: Vec<(Vec<&str>, Vec<&str>)> = vec![
+        (
+            vec!["spectrum", "--kind", "jonswap", "--hs", "2", "--tp", "8"],
+            vec!["--hs", "--tp", "--gamma"],
+        ),
+        (
+            vec![
+                "rao",
+                "--ship",
+                &ship,
+                "--speed-kn",
+                "20",
+                "--heading-deg",
+                "150",
+                "--omega",
+                "0.3:1.5:0.3",
+            ],
+            vec!["--speed-kn", "--heading-deg", "--roll-damping-fraction"],
+        ),
+        (
+            vec![
+                "stats",
+                "--ship",
+                &ship,
+                "--speed-kn",
+                "20",
+                "--heading-deg",
+                "150",
+                "--hs",
+                "2.5",
+                "--tp",
+                "8",
+            ],
+            vec![
+                "--speed-kn",
+                "--heading-deg",
+                "--hs",
+                "--tp",
+                "--gamma",
+                "--hours",
+                "--roll-damping-fraction",
+            ],
+        ),
+        (
+            vec![
+                "operability",
+                "--set",
+                "nordforsk-fast-craft",
+                "--speeds-kn",
+                "20",
+                "--heading-step-deg",
+                "45",
+                "--out",
+                &out,
+            ],
+            vec![
+                "--tp",
+                "--steepness",
+                "--heading-step-deg",
+                "--gamma",
+                "--speeds-kn",
+            ],
+        ),
+        (
+            vec!["analyze", &rec, "--out", &out],
+            vec!["--resample", "--start", "--end", "--scale"],
+        ),
+        (
+            vec![
+                "rao-from-records",
+                &rec,
+                "--wave",
+                "wave",
+                "--response",
+                "heave",
+            ],
+            vec!["--probe-x-m", "--speed-kn", "--heading-deg"],
+        ),
+        (
+            vec![
+                "simulate-record",
+                "--speed-kn",
+                "20",
+                "--heading-deg",
+                "150",
+                "--hs",
+                "2",
+                "--tp",
+                "8",
+                "--duration-s",
+                "60",
+                "--out",
+                &out,
+            ],
+            vec![
+                "--speed-kn",
+                "--heading-deg",
+                "--hs",
+                "--tp",
+                "--gamma",
+                "--duration-s",
+                "--fs",
+            ],
+        ),
+        (
+            vec![
+                "estimate-sea",
+                &rec,
+                "--speed-kn",
+                "30",
+                "--heading-deg",
+                "180",
+            ],
+            vec!["--speed-kn", "--heading-deg", "--gamma"],
+        ),
+        (
+            vec!["hull", "--ship", &ship, "--gz"],
+            vec!["--wave-length-m", "--wave-height-m", "--crest-x-m"],
+        ),
+        (
+            vec![
+                "broach",
+                "--ship",
+                &ship,
+                "--hs-over-lambda",
+                "0.05",
+                "--lambda-over-l",
+                "1.5",
+                "--fn",
+                "0.4",
+                "--heading-deg",
+                "20",
+            ],
+            vec![
+                "--hs-over-lambda",
+                "--lambda-over-l",
+                "--fn",
+                "--heading-deg",
+                "--duration-s",
+                "--broach-deg",
+                "--capsize-deg",
+                "--phase",
+            ],
+        ),
+    ];
+    for (base, options) in cases {
+        for opt in options {
+            let mut a = base.clone();
+            match a.iter().position(|x| *x == opt) {
+                Some(i) => a[i + 1] = "nan",
+                None => a.extend([opt, "nan"]),
+            }
+            let o = searisk(&a);
+            let e = stderr(&o);
+            assert!(
+                matches!(o.status.code(), Some(1) | Some(2)) && !e.contains("panicked"),
+                "{a:?}: exit {:?}, {e}",
+                o.status.code()
+            );
+        }
+    }
+}

@@ -118,6 +118,16 @@ fn regular_fit(
 
 /// `searisk rao-from-records`.
 pub fn run(a: &RaoFromRecordsArgs) -> Result<String> {
+    // Every number is checked when given, also those that only --probe-x-m uses.
+    if let Some(kn) = a.speed_kn {
+        searisk::error::require_in("--speed-kn", kn, 0.0, 100.0, false, "kn")?;
+    }
+    if let Some(b) = a.heading_deg {
+        inputs::heading(b)?;
+    }
+    if let Some(x) = a.probe_x_m {
+        searisk::error::require_in("--probe-x-m", x, -1000.0, 1000.0, false, "m from amidships")?;
+    }
     let r = a.prep.load(&a.record)?;
     let (x, y) = (r.channel(&a.wave)?, r.channel(&a.response)?);
     let opt = WelchOptions::new(Window::from(a.window), a.nperseg);
