@@ -130,9 +130,9 @@ pub fn spreading(n: Option<i64>) -> Result<Option<Spreading>> {
 
 /// Point indices for the names given (all points when none), matched ignoring case, each point
 /// once in the order first named (`--point FP --point fp` is one point).
-pub fn point_indices(ship: &Ship, names: &[String]) -> Result<Vec<usize>> {
+pub fn point_indices(ship: &Ship, names: &[String]) -> Result<Vec<searisk::ship::PointId>> {
     if names.is_empty() {
-        return Ok((0..ship.points.len()).collect());
+        return Ok(ship.point_ids().collect());
     }
     let mut out = Vec::with_capacity(names.len());
     for n in names {

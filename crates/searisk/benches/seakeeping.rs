@@ -20,7 +20,7 @@ use searisk::Ship;
 
 fn setup() -> (Ship, ShortTerm, Vec<f64>, Vec<f64>) {
     let ship = Ship::from_toml(searisk::ship::SSC3_TOML).unwrap();
-    let points: Vec<usize> = (0..ship.points.len()).collect();
+    let points: Vec<searisk::ship::PointId> = ship.point_ids().collect();
     let responses = searisk::seakeeping::ResponseId::standard_set(&points);
     let sea = SeaState::short_crested(
         Spectrum::jonswap(2.5, Period::Peak(8.0), 3.3).unwrap(),

@@ -44,7 +44,7 @@ mod point;
 pub mod spec;
 use crate::units::{froude_number, knots_to_ms, GRAVITY, RHO_SEAWATER};
 use point::validate_points;
-pub use point::{Point, PointSpec};
+pub use point::{Point, PointId, PointSpec};
 pub use spec::{
     HullSpec, ManoeuvringSpec, ModelSpec, PropulsionSpec, RollOptions, RollSpec, ShipFile,
     ShipSpec, SteeringSpec,
@@ -398,11 +398,12 @@ impl Ship {
         )
     }
 
-    /// Index of the point called `name`.
-    pub fn point_index(&self, name: &str) -> Result<usize> {
+    /// The point called `name` (matched ignoring case, docs/decisions.md#d-io-5).
+    pub fn point_index(&self, name: &str) -> Result<PointId> {
         self.points
             .iter()
             .position(|p| p.name == name || p.name.to_lowercase() == name.to_lowercase())
+            .map(PointId)
             .ok_or_else(|| Error::UnknownPoint {
                 name: name.to_string(),
                 available: if self.points.is_empty() {
@@ -415,6 +416,18 @@ impl Ship {
                         .join(", ")
                 },
             })
+    }
+}
+
+impl Ship {
+    /// The handles of all the ship's points, in file order.
+    pub fn point_ids(&self) -> impl Iterator<Item = PointId> + '_ {
+        (0..self.points.len()).map(PointId)
+    }
+
+    /// The point of a handle.
+    pub fn point(&self, id: PointId) -> &Point {
+        &self.points[id]
     }
 }
 
@@ -545,5 +558,18 @@ mod tests {
         assert!(s.check_speed("--speed-kn", 29.0).is_ok());
         assert!(s.check_speed("--speed-kn", 29.5).is_err());
         assert!(s.check_speed("--speed-kn", -1.0).is_err());
+    }
+
+    #[test]
+    fn point_handles_come_from_the_ship_and_match_names_ignoring_case() {
+        let s = Ship::from_toml(SSC3_TOML).unwrap();
+        let fp = s.point_index("fp").unwrap();
+        assert_eq!(fp, s.point_index("FP").unwrap());
+        assert_eq!(s.point(fp).name, "FP");
+        assert_eq!(s.points[fp].name, "FP");
+        assert_eq!(s.point_ids().nth(fp.index()), Some(fp));
+        assert_eq!(s.point_ids().count(), s.points.len());
+        // A handle serialises as the point's position in the file.
+        assert_eq!(serde_json::to_string(&fp).unwrap(), fp.index().to_string());
     }
 }

@@ -239,7 +239,7 @@ fn rows(ship: &Ship, st: &ShortTerm, v: f64, nu: f64, exposure: f64) -> Vec<Stat
 }
 
 fn standard(ship: &Ship) -> Vec<ResponseId> {
-    ResponseId::standard_set(&(0..ship.points.len()).collect::<Vec<_>>())
+    ResponseId::standard_set(&ship.point_ids().collect::<Vec<_>>())
 }
 
 proptest! {

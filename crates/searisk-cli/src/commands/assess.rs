@@ -7,6 +7,7 @@ use anyhow::{Context, Result};
 use clap::Args;
 use searisk::criteria::operability::PeriodRule;
 use searisk::seakeeping::{Quantity, ResponseId, ResponseModel};
+use searisk::ship::PointId;
 use searisk::statistics::quadrature::DEFAULT_INTERVALS;
 use searisk::statistics::summary::RowKind;
 use searisk::statistics::{summarize, FrequencyGrid, SeaState, ShortTerm, StatRow};
@@ -108,7 +109,7 @@ impl Assessment {
 
     /// Runs the statistics: `rows[i][j]` for speed i and heading j.
     pub fn compute(&self, progress: impl FnMut(usize, usize)) -> Result<Vec<Vec<Vec<StatRow>>>> {
-        let points: Vec<usize> = (0..self.ship.points.len()).collect();
+        let points: Vec<PointId> = self.ship.point_ids().collect();
         let st = ShortTerm::new(
             &self.ship,
             &self.sea,
@@ -134,16 +135,17 @@ impl Assessment {
 type Curve = Box<dyn Fn(&searisk::seakeeping::FrequencyResponse) -> f64>;
 
 /// The point the plots focus on: `FP` if the ship has one, else the most forward point.
-fn focus_point(ship: &Ship) -> Option<usize> {
+fn focus_point(ship: &Ship) -> Option<PointId> {
     ship.point_index("FP").ok().or_else(|| {
-        (0..ship.points.len()).max_by(|&a, &b| ship.points[a].x.total_cmp(&ship.points[b].x))
+        ship.point_ids()
+            .max_by(|&a, &b| ship.points[a].x.total_cmp(&ship.points[b].x))
     })
 }
 
 fn value(
     rows: &[StatRow],
     kind: RowKind,
-    point: Option<usize>,
+    point: Option<PointId>,
     f: impl Fn(&StatRow) -> Option<f64>,
 ) -> Option<f64> {
     rows.iter().find(|r| is(r, kind, point)).and_then(f)
@@ -192,7 +194,7 @@ pub fn run(a: &AssessArgs) -> Result<String> {
     ]
     .map(String::from)
     .to_vec();
-    let acc_points: Vec<usize> = [cog, fp]
+    let acc_points: Vec<PointId> = [cog, fp]
         .into_iter()
         .flatten()
         .collect::<std::collections::BTreeSet<_>>()
@@ -205,16 +207,19 @@ pub fn run(a: &AssessArgs) -> Result<String> {
     if let Some(p) = bridge {
         scols.push(format!("lat_acc_rms_{}_m_s2", ship.points[p].name));
     }
-    let passengers: Vec<usize> = (0..ship.points.len())
+    let passengers: Vec<PointId> = ship
+        .point_ids()
         .filter(|&p| ship.points[p].passenger)
         .collect();
     for &p in &passengers {
         scols.push(format!("msi_{}", ship.points[p].name));
     }
-    let slam_points: Vec<usize> = (0..ship.points.len())
+    let slam_points: Vec<PointId> = ship
+        .point_ids()
         .filter(|&p| ship.points[p].local_draught.is_some())
         .collect();
-    let green_points: Vec<usize> = (0..ship.points.len())
+    let green_points: Vec<PointId> = ship
+        .point_ids()
         .filter(|&p| ship.points[p].freeboard.is_some())
         .collect();
     scols.extend(
@@ -264,7 +269,7 @@ pub fn run(a: &AssessArgs) -> Result<String> {
         header(&[format!("ship: {}; head seas (heading 180 deg)", ship.name)]),
         &[&["speed_kn"][..], &RAO_COLUMNS[..]].concat(),
     );
-    let points: Vec<usize> = (0..ship.points.len()).collect();
+    let points: Vec<PointId> = ship.point_ids().collect();
     let responses = ResponseId::standard_set(&points);
     let mut panel_series: Vec<Vec<Series>> = (0..4).map(|_| vec![]).collect();
     for (i, &v) in cfg.speeds.iter().enumerate() {

@@ -3,6 +3,7 @@
 
 use anyhow::{ensure, Result};
 use searisk::broaching::events::Zone;
+use searisk::ship::PointId;
 use searisk::statistics::summary::RowKind;
 use searisk::statistics::{FrequencyGrid, SeaState, StatRow};
 use searisk::Ship;
@@ -10,7 +11,7 @@ use searisk::Ship;
 use crate::io::{header, Cell, Table};
 
 /// The `point` column: the point's name, or `-`.
-pub fn point_name(ship: &Ship, point: Option<usize>) -> String {
+pub fn point_name(ship: &Ship, point: Option<PointId>) -> String {
     point.map_or_else(|| "-".to_string(), |i| ship.points[i].name.clone())
 }
 
@@ -83,7 +84,7 @@ pub fn roll_header(ship: &Ship) -> String {
 }
 
 /// Whether a stats row is a given kind at a given point.
-pub fn is(r: &StatRow, kind: RowKind, point: Option<usize>) -> bool {
+pub fn is(r: &StatRow, kind: RowKind, point: Option<PointId>) -> bool {
     r.kind == kind && r.point == point
 }
 /// The `zones.csv` table (`hs_over_lambda,lambda_over_l,fn,heading_deg,zone`, fixed names that

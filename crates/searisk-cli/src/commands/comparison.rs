@@ -130,7 +130,7 @@ pub fn event_comparison(
         ],
     );
     let hours = record.channels[0].values.len() as f64 / record.fs / 3600.0;
-    for (i, p) in ship.points.iter().enumerate() {
+    for (i, p) in ship.point_ids().zip(&ship.points) {
         let Ok(c) = record.channel(&format!("relative_motion_{}", p.name)) else {
             continue;
         };

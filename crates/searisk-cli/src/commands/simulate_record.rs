@@ -81,13 +81,13 @@ pub fn run(a: &SimulateArgs) -> Result<String> {
             point: None,
         },
     ];
-    responses.extend((0..ship.points.len()).map(|i| ResponseId {
+    responses.extend(ship.point_ids().map(|i| ResponseId {
         quantity: Quantity::VerticalAcceleration,
         point: Some(i),
     }));
     // Relative motion where the ship file gives a freeboard or a local draught.
     responses.extend(
-        (0..ship.points.len())
+        ship.point_ids()
             .filter(|&i| {
                 ship.points[i].freeboard.is_some() || ship.points[i].local_draught.is_some()
             })

@@ -6,6 +6,7 @@ use super::sets::{CriteriaSet, Measure, PointSelection};
 use crate::error::{Error, Result};
 use crate::human::sickness::{mean_absolute, msi_from_moments, msi_iso, msi_ohanlon_mccauley};
 use crate::seakeeping::ResponseId;
+use crate::ship::PointId;
 use crate::ship::Ship;
 use crate::statistics::events::{green_water, slamming, slamming_threshold_velocity};
 use crate::statistics::Moments;
@@ -14,7 +15,7 @@ use crate::statistics::Moments;
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Check {
     criterion: usize,
-    point: Option<usize>,
+    point: Option<PointId>,
     response: usize,
 }
 
@@ -33,7 +34,7 @@ pub struct CheckResult {
     /// Index of the criterion in its set.
     pub criterion: usize,
     /// The point, where the criterion has one.
-    pub point: Option<usize>,
+    pub point: Option<PointId>,
     /// The value [SI: rad, m/s², fraction, per minute].
     pub value: f64,
     /// The limit [same unit].
@@ -65,9 +66,9 @@ impl Plan {
         let mut responses: Vec<ResponseId> = Vec::new();
         let mut checks = Vec::new();
         for (ci, c) in set.criteria.iter().enumerate() {
-            let points: Vec<Option<usize>> = match &c.point {
+            let points: Vec<Option<PointId>> = match &c.point {
                 PointSelection::None => vec![None],
-                PointSelection::All => (0..ship.points.len()).map(Some).collect(),
+                PointSelection::All => ship.point_ids().map(Some).collect(),
                 PointSelection::Named(n) => vec![Some(ship.point_index(n).map_err(|e| {
                     Error::Inconsistent(format!("criterion `{}` of set {}: {e}", c.name, set.name))
                 })?)],

@@ -37,6 +37,7 @@ pub use crate::risk::loss_of_control::{surf_riding_grid, LossModels};
 use crate::risk::profile::candidates;
 pub use crate::risk::profile::{Leg, LossOfControl, Policy};
 use crate::seakeeping::{Quantity, ResponseId};
+use crate::ship::PointId;
 use crate::statistics::events::{green_water, slamming, slamming_threshold_velocity};
 use crate::statistics::short_term::Moments;
 use crate::statistics::{FrequencyGrid, SeaState, ShortTerm};
@@ -150,7 +151,7 @@ fn response_plan(ship: &Ship, plan: &Plan) -> (Vec<ResponseId>, usize, Vec<(usiz
         .map(|(i, _)| {
             responses.push(ResponseId {
                 quantity: Quantity::RelativeMotion,
-                point: Some(i),
+                point: Some(PointId(i)),
             });
             (i, responses.len() - 1)
         })

@@ -13,7 +13,7 @@ use super::points::{at_point, PointTransfer};
 use super::roll::RollModel;
 use super::vertical::{BoxHull, VerticalTransfer};
 use crate::human::Weighting;
-use crate::ship::Ship;
+use crate::ship::{PointId, Ship};
 
 /// A response quantity. The names are fixed: users and other tools rely on them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
@@ -164,14 +164,14 @@ impl Quantity {
 pub struct ResponseId {
     /// The quantity.
     pub quantity: Quantity,
-    /// The point index for point quantities, `None` for heave, pitch, roll and VBM.
-    pub point: Option<usize>,
+    /// The point for point quantities, `None` for heave, pitch, roll and VBM.
+    pub point: Option<PointId>,
 }
 
 impl ResponseId {
     /// The standard set: heave, pitch, then each point quantity at every point of `points`
-    /// (indices into [`Ship::points`]), then VBM, in [`Quantity::ALL`] order.
-    pub fn standard_set(points: &[usize]) -> Vec<ResponseId> {
+    /// of the ship, then VBM, in [`Quantity::ALL`] order.
+    pub fn standard_set(points: &[PointId]) -> Vec<ResponseId> {
         let mut v = Vec::with_capacity(4 + 5 * points.len());
         for quantity in Quantity::ALL {
             if quantity.at_point() {

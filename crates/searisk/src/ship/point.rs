@@ -44,6 +44,34 @@ pub struct Point {
     pub passenger: bool,
 }
 
+/// A handle to one of a ship's points, from [`crate::Ship::point_index`] or
+/// [`crate::Ship::point_ids`]: it indexes that ship's `points` (`ship.points[id]`), and only
+/// the library makes one, so it cannot be a stray number.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
+#[serde(transparent)]
+pub struct PointId(pub(crate) usize);
+
+impl PointId {
+    /// The position in the ship's `points`.
+    pub fn index(self) -> usize {
+        self.0
+    }
+}
+
+impl std::ops::Index<PointId> for Vec<Point> {
+    type Output = Point;
+    fn index(&self, id: PointId) -> &Point {
+        &self[id.0]
+    }
+}
+
+impl std::ops::Index<PointId> for [Point] {
+    type Output = Point;
+    fn index(&self, id: PointId) -> &Point {
+        &self[id.0]
+    }
+}
+
 /// The most `[[point]]` entries a ship file may have.
 pub const MAX_POINTS: usize = 10_000;
 

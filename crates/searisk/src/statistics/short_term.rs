@@ -491,7 +491,7 @@ mod tests {
     use std::f64::consts::PI;
 
     fn all_responses(ship: &Ship) -> Vec<ResponseId> {
-        ResponseId::standard_set(&(0..ship.points.len()).collect::<Vec<_>>())
+        ResponseId::standard_set(&ship.point_ids().collect::<Vec<_>>())
     }
 
     #[test]

@@ -5,7 +5,7 @@ use crate::error::Result;
 use crate::human::sickness::msi_from_moments;
 use crate::seakeeping::bending::hog_sag_surrogate;
 use crate::seakeeping::{Quantity, ResponseId};
-use crate::ship::Ship;
+use crate::ship::{PointId, Ship};
 
 use super::events::{green_water, slamming, slamming_threshold_velocity};
 use super::extremes::most_probable_largest;
@@ -59,7 +59,7 @@ pub struct StatRow {
     /// The quantity.
     pub kind: RowKind,
     /// Point index, `None` for heave, pitch and VBM.
-    pub point: Option<usize>,
+    pub point: Option<PointId>,
     /// Standard deviation s_R.
     pub std: Option<f64>,
     /// Zero up-crossing period [s].

@@ -5,6 +5,7 @@
 use crate::error::Result;
 use crate::seakeeping::response::Position;
 use crate::seakeeping::{Quantity, ResponseId, ResponseModel};
+use crate::ship::PointId;
 use crate::statistics::{FrequencyGrid, SeaState, ShortTerm};
 use crate::Ship;
 
@@ -78,7 +79,7 @@ pub const RAO_COLUMNS: [&str; 5] = [
 /// RAO amplitudes `[omega][column]` of [`RAO_COLUMNS`] at speed V [m/s] and heading β [rad].
 pub fn rao_amplitudes(ship: &Ship, omegas: &[f64], speed: f64, beta: f64) -> Result<Vec<[f64; 5]>> {
     let model = ResponseModel::new(ship);
-    let pos = |i: usize| -> Position {
+    let pos = |i: PointId| -> Position {
         let p = &ship.points[i];
         Position {
             x: p.x,
