@@ -21,6 +21,17 @@ pub struct EstimateArgs {
     pub format: Format,
 }
 
+/// The JSON of `searisk estimate-sea` (derived: one object with these keys).
+#[derive(serde::Serialize)]
+struct EstimateJson<'a> {
+    hs_m: f64,
+    tp_s: f64,
+    heading_deg: f64,
+    residual: f64,
+    channels: Vec<&'a str>,
+    excluded_channels: &'a [String],
+}
+
 /// `searisk estimate-sea`.
 pub fn run(a: &EstimateArgs) -> Result<String> {
     let logged = inputs::heading(a.heading_deg)?;
@@ -48,11 +59,14 @@ pub fn run(a: &EstimateArgs) -> Result<String> {
     ]);
     if a.format == Format::Json {
         // One object, not an array, with the fixed keys.
-        let v = serde_json::json!({
-            "hs_m": e.hs, "tp_s": e.tp, "heading_deg": heading, "residual": e.residual,
-            "channels": m.channels.iter().map(|c| c.0.clone()).collect::<Vec<_>>(),
-            "excluded_channels": m.excluded,
-        });
+        let v = EstimateJson {
+            hs_m: e.hs,
+            tp_s: e.tp,
+            heading_deg: heading,
+            residual: e.residual,
+            channels: m.channels.iter().map(|c| c.0.as_str()).collect(),
+            excluded_channels: &m.excluded,
+        };
         return Ok(format!("{}\n", serde_json::to_string_pretty(&v)?));
     }
     t.render(a.format)

@@ -101,22 +101,27 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
             result = Some(level2_on_grid(froude, l, ship.g, &sea, fn_cr)?);
         }
     }
-    let json = serde_json::json!({
-        "ship": ship.name,
-        "speed_kn": searisk::units::ms_to_knots(v),
-        "level1": { "vulnerable": vulnerable, "fn": froude, "length_m": l,
-                    "rule": "not vulnerable if L > 200 m or Fn <= 0.3" },
-        "level2": {
-            "c": result.as_ref().map(|r| r.c),
-            "pass": result.as_ref().map(|r| r.pass),
-            "r_sr": R_SR,
-            "evaluated": result.is_some(),
-            "scatter": sea.source(),
-            "scatter_description": scatter_name,
-            "note": reason,
-            "method": "Melnikov critical Fn (Sakai & Umeda) on r 1-3, s 0.03-0.15 cell mid-points; Longuet-Higgins weights, nu 0.425",
+    let json = SurfRidingJson {
+        ship: &ship.name,
+        speed_kn: searisk::units::ms_to_knots(v),
+        level1: Level1Json {
+            vulnerable,
+            froude,
+            length_m: l,
+            rule: "not vulnerable if L > 200 m or Fn <= 0.3",
         },
-    });
+        level2: Level2Json {
+            c: result.as_ref().map(|r| r.c),
+            pass: result.as_ref().map(|r| r.pass),
+            r_sr: R_SR,
+            evaluated: result.is_some(),
+            scatter: sea.source(),
+            scatter_description: &scatter_name,
+            note: reason.as_deref(),
+            method: "Melnikov critical Fn (Sakai & Umeda) on r 1-3, s 0.03-0.15 cell mid-points; \
+                     Longuet-Higgins weights, nu 0.425",
+        },
+    };
     if a.format == Format::Json {
         return Ok(format!("{}\n", serde_json::to_string_pretty(&json)?));
     }
@@ -158,6 +163,38 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
         ]),
     }
     t.render(a.format)
+}
+
+/// The JSON of `searisk sgisc surf-riding` (derived, so its keys are fixed by the types).
+#[derive(serde::Serialize)]
+struct SurfRidingJson<'a> {
+    ship: &'a str,
+    speed_kn: f64,
+    level1: Level1Json,
+    level2: Level2Json<'a>,
+}
+
+/// Level 1 (MSC.1/Circ.1652): vulnerable when L ≤ 200 m and Fn > 0.3.
+#[derive(serde::Serialize)]
+struct Level1Json {
+    vulnerable: bool,
+    #[serde(rename = "fn")]
+    froude: f64,
+    length_m: f64,
+    rule: &'static str,
+}
+
+/// Level 2: the long-term probability C of surf-riding and its verdict.
+#[derive(serde::Serialize)]
+struct Level2Json<'a> {
+    c: Option<f64>,
+    pass: Option<bool>,
+    r_sr: f64,
+    evaluated: bool,
+    scatter: &'a str,
+    scatter_description: &'a str,
+    note: Option<&'a str>,
+    method: &'static str,
 }
 
 /// The scatter diagram in words: a built-in's name and provenance, or the file.
