@@ -5,7 +5,9 @@
 use searisk::broaching::surf_riding::{
     melnikov_threshold, surge_force_amplitude, SurgeModel, Thrust,
 };
-use searisk::broaching::surge_map::{surf_riding_map, MapCase, RunTiming, Zone};
+use searisk::broaching::surge_map::{
+    surf_riding_map, surf_riding_map_each, MapCase, RunTiming, Zone,
+};
 use searisk::hull::{Hull, Section};
 
 fn boxhull() -> Hull {
@@ -71,4 +73,41 @@ fn simulated_boundary_matches_melnikov_and_maps_are_reproducible() {
     let single =
         pool.install(|| surf_riding_map(&m, l, g, &cases, &timing, &force, &|_, _| {}).unwrap());
     assert_eq!(zones, single);
+}
+
+#[test]
+fn a_failed_case_is_recorded_and_the_map_goes_on() {
+    // Issue 11: one failing case aborted the whole map. Here the surge force fails for the
+    // steepest wave only; that case carries its error, the others their zones, and the strict
+    // form still reports the failure.
+    let (l, g) = (50.0, 9.81);
+    let hull = boxhull();
+    let m = model();
+    let force = |lam: f64, h: f64| {
+        if h / lam > 0.1 {
+            Err(searisk::Error::Numerical(
+                "test: no force for this wave".into(),
+            ))
+        } else {
+            surge_force_amplitude(&hull, 1025.0, g, lam, h)
+        }
+    };
+    let cases: Vec<MapCase> = [0.04, 0.12, 0.04]
+        .iter()
+        .map(|&steepness| MapCase {
+            steepness,
+            lambda_over_l: 1.5,
+            froude: 0.4,
+        })
+        .collect();
+    let timing = RunTiming::default();
+    let each = surf_riding_map_each(&m, l, g, &cases, &timing, &force, &|_, _| {});
+    assert!(each[0].is_ok() && each[2].is_ok());
+    assert_eq!(each[0], each[2]);
+    assert!(each[1]
+        .as_ref()
+        .unwrap_err()
+        .to_string()
+        .contains("no force"));
+    assert!(surf_riding_map(&m, l, g, &cases, &timing, &force, &|_, _| {}).is_err());
 }

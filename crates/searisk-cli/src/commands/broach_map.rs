@@ -6,7 +6,9 @@ use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;
 
-use searisk::broaching::broach_map::{boundary, broach_map, zone_counts, BroachCase};
+use searisk::broaching::broach_map::{
+    boundary, broach_map, broach_map_each, zone_counts, BroachCase,
+};
 use searisk::broaching::events::Zone;
 use searisk::broaching::four_dof::{Outcome, RunOptions, Vessel};
 use searisk::broaching::surf_riding::{melnikov_threshold, surge_force_amplitude};
@@ -15,7 +17,7 @@ use searisk::ship::Ship;
 
 use crate::args::Linspace;
 use crate::commands::broach::{coefficient_note, load, wave, Loaded, ModelArgs};
-use crate::commands::common::zones_table;
+use crate::commands::common::{failures_table, zones_table};
 use crate::io::{header, write_files, Format, Table};
 use crate::plot::{self, Series};
 use crate::progress;
@@ -83,10 +85,21 @@ pub fn run(a: &BroachMapArgs) -> Result<String> {
         }
     }
     let bar = progress::bar(cases.len() as u64, "broach map runs");
-    let outcomes = broach_map(&l.vessel, &cases, &|w| rule.apply(opts, w), &|d, _| {
+    let results = broach_map_each(&l.vessel, &cases, &|w| rule.apply(opts, w), &|d, _| {
         bar.set_position(d as u64)
-    })?;
+    });
     bar.finish_and_clear();
+    // A failed case is recorded (zone `failed`, failures.csv); maps and boundaries use the rest.
+    let (all_cases, zones_of): (Vec<BroachCase>, Vec<Option<Zone>>) = cases
+        .iter()
+        .zip(&results)
+        .map(|(c, o)| (*c, o.as_ref().ok().map(|o| o.zone)))
+        .unzip();
+    let (cases, outcomes): (Vec<BroachCase>, Vec<Outcome>) = all_cases
+        .iter()
+        .zip(&results)
+        .filter_map(|(c, o)| o.as_ref().ok().map(|o| (*c, o.clone())))
+        .unzip();
     let extra = [
         format!("ship: {}; broaching model {}; {}", l.ship.name, opts.model.name(), coefficient_note(&l)),
         "heading_deg: commanded, 0 = waves from dead astern; fn: nominal calm-water Froude number".into(),
@@ -97,14 +110,28 @@ pub fn run(a: &BroachMapArgs) -> Result<String> {
     ];
     let zones = zones_table(
         &extra,
-        cases.iter().zip(&outcomes).map(|(c, o)| {
+        all_cases.iter().zip(&zones_of).map(|(c, z)| {
             (
                 c.steepness,
                 c.lambda_over_l,
                 c.froude,
                 c.heading.to_degrees(),
-                o.zone,
+                *z,
             )
+        }),
+    );
+    let failures = failures_table(
+        &extra,
+        all_cases.iter().zip(&results).filter_map(|(c, o)| {
+            o.as_ref().err().map(|e| {
+                (
+                    c.steepness,
+                    c.lambda_over_l,
+                    c.froude,
+                    c.heading.to_degrees(),
+                    e.to_string(),
+                )
+            })
         }),
     );
     let bounds = boundaries_table(&cases, &outcomes, &extra);
@@ -133,7 +160,14 @@ pub fn run(a: &BroachMapArgs) -> Result<String> {
         .map(|z| format!("{} {}", n[*z as usize], z.name()))
         .collect::<Vec<_>>()
         .join(", ");
-    let text = format!("{} runs: {summary}\n", outcomes.len());
+    let mut text = format!("{} runs: {summary}\n", all_cases.len());
+    if !failures.rows.is_empty() {
+        text += &format!(
+            "{} runs failed and are recorded in failures.csv (zone `failed` in zones.csv)\n",
+            failures.rows.len()
+        );
+        files.push(("failures.csv".to_string(), failures.csv()?));
+    }
     let refs: Vec<(&str, String)> = files.iter().map(|(n, t)| (n.as_str(), t.clone())).collect();
     write_files(&a.out, &refs, text, Format::Table)
 }

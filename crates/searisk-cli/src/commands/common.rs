@@ -89,9 +89,11 @@ pub fn is(r: &StatRow, kind: RowKind, point: Option<PointId>) -> bool {
 }
 /// The `zones.csv` table (`hs_over_lambda,lambda_over_l,fn,heading_deg,zone`, fixed names that
 /// scripts rely on; docs/dynamic-stability.md), shared with `surf-riding-map`.
+/// A case whose run failed is written with zone `failed` (its error goes to
+/// [`failures_table`]).
 pub(crate) fn zones_table(
     extra: &[String],
-    rows: impl Iterator<Item = (f64, f64, f64, f64, Zone)>,
+    rows: impl Iterator<Item = (f64, f64, f64, f64, Option<Zone>)>,
 ) -> Table {
     let mut t = Table::new(
         header(extra),
@@ -109,8 +111,32 @@ pub(crate) fn zones_table(
             r.into(),
             f.into(),
             h.into(),
-            z.name().into(),
+            z.map_or("failed", |z| z.name()).into(),
         ]);
+    }
+    t
+}
+
+/// `failures.csv` of a map: the cases whose run failed and why
+/// (`hs_over_lambda,lambda_over_l,fn,heading_deg,error`); a failed case is recorded, the map
+/// goes on (docs/decisions.md#d-io-2).
+pub(crate) fn failures_table(
+    extra: &[String],
+    rows: impl Iterator<Item = (f64, f64, f64, f64, String)>,
+) -> Table {
+    let mut t = Table::new(
+        header(extra),
+        &[
+            "hs_over_lambda",
+            "lambda_over_l",
+            "fn",
+            "heading_deg",
+            "error",
+        ],
+    );
+    for (s, r, f, h, e) in rows {
+        t.rows
+            .push(vec![s.into(), r.into(), f.into(), h.into(), e.into()]);
     }
     t
 }

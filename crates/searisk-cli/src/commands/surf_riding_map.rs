@@ -7,10 +7,10 @@ use std::path::PathBuf;
 use anyhow::{bail, Result};
 use clap::Args;
 use searisk::broaching::surf_riding::{melnikov_threshold, surge_force_amplitude};
-use searisk::broaching::surge_map::{surf_riding_map, MapCase, RunTiming, Zone};
+use searisk::broaching::surge_map::{surf_riding_map_each, MapCase, RunTiming, Zone};
 
 use crate::args::Linspace;
-use crate::commands::common::zones_table;
+use crate::commands::common::{failures_table, zones_table};
 use crate::io::{write_files, Format};
 use crate::plot::{self, Series};
 use crate::progress;
@@ -63,7 +63,7 @@ pub fn run(a: &SurfMapArgs) -> Result<String> {
         })
         .collect();
     let bar = progress::bar(cases.len() as u64, "surf-riding map runs");
-    let zones = surf_riding_map(
+    let results = surf_riding_map_each(
         &model,
         l,
         ship.g,
@@ -71,8 +71,9 @@ pub fn run(a: &SurfMapArgs) -> Result<String> {
         &RunTiming::default(),
         &force,
         &|d, _| bar.set_position(d as u64),
-    )?;
+    );
     bar.finish_and_clear();
+    let zones: Vec<Option<Zone>> = results.iter().map(|z| z.as_ref().ok().copied()).collect();
     let extra = [
         format!("ship: {}; surf-riding by simulation of the ramped surge equation, heading 0 (waves from dead astern)", ship.name),
         "zone: none or surf-riding (surge only; broaching and capsize: searisk broach-map)".into(),
@@ -85,16 +86,18 @@ pub fn run(a: &SurfMapArgs) -> Result<String> {
             .zip(&zones)
             .map(|(c, z)| (c.steepness, r, c.froude, 0.0, *z)),
     );
+    let failures = failures_table(
+        &extra,
+        cases.iter().zip(&results).filter_map(|(c, z)| {
+            z.as_ref()
+                .err()
+                .map(|e| (c.steepness, r, c.froude, 0.0, e.to_string()))
+        }),
+    );
     let cells: Vec<(f64, f64, usize)> = cases
         .iter()
         .zip(&zones)
-        .map(|(c, z)| {
-            (
-                c.froude,
-                c.steepness,
-                if *z == Zone::SurfRiding { 1 } else { 0 },
-            )
-        })
+        .filter_map(|(c, z)| z.map(|z| (c.froude, c.steepness, usize::from(z == Zone::SurfRiding))))
         .collect();
     let melnikov: Vec<(f64, f64)> = ss
         .iter()
@@ -117,12 +120,18 @@ pub fn run(a: &SurfMapArgs) -> Result<String> {
             points: melnikov,
         }],
     )?;
-    let surf = zones.iter().filter(|z| **z == Zone::SurfRiding).count();
-    let out = format!("{surf} of {} runs surf-ride (λ/L = {r})\n", zones.len());
-    write_files(
-        &a.out,
-        &[("zones.csv", t.csv()?), ("zones.svg", svg)],
-        out,
-        Format::Table,
-    )
+    let surf = zones
+        .iter()
+        .filter(|z| **z == Some(Zone::SurfRiding))
+        .count();
+    let mut out = format!("{surf} of {} runs surf-ride (λ/L = {r})\n", zones.len());
+    let mut files = vec![("zones.csv", t.csv()?), ("zones.svg", svg)];
+    if !failures.rows.is_empty() {
+        out += &format!(
+            "{} runs failed and are recorded in failures.csv (zone `failed` in zones.csv)\n",
+            failures.rows.len()
+        );
+        files.push(("failures.csv", failures.csv()?));
+    }
+    write_files(&a.out, &files, out, Format::Table)
 }

@@ -42,10 +42,23 @@ pub fn broach_map(
     options: &(dyn Fn(&WaveCase) -> RunOptions + Sync),
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<Outcome>> {
+    broach_map_each(vessel, cases, options, progress)
+        .into_iter()
+        .collect()
+}
+
+/// [`broach_map`] with each case's own result: a case whose wave cannot be prepared or whose
+/// run fails (a diverging integration) is recorded as its error, and the others still run.
+pub fn broach_map_each(
+    vessel: &Vessel,
+    cases: &[BroachCase],
+    options: &(dyn Fn(&WaveCase) -> RunOptions + Sync),
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Vec<Result<Outcome>> {
     let mut keys: Vec<(u64, u64, u64)> = cases.iter().map(BroachCase::wave_key).collect();
     keys.sort_unstable();
     keys.dedup();
-    let waves: Vec<WaveCase> = keys
+    let waves: Vec<Result<WaveCase>> = keys
         .par_iter()
         .map(|key| {
             let c = cases
@@ -55,16 +68,18 @@ pub fn broach_map(
             let lambda = c.lambda_over_l * vessel.length;
             vessel.prepare(lambda, c.steepness * lambda, c.heading)
         })
-        .collect::<Result<_>>()?;
+        .collect();
     let done = AtomicUsize::new(0);
     cases
         .par_iter()
         .map(|c| {
             let i = keys.binary_search(&c.wave_key()).expect("key from cases"); // invariant: keys come from cases
-            let w = &waves[i];
-            let out = simulate(vessel, w, c.froude, &options(w))?;
+            let out = match &waves[i] {
+                Ok(w) => simulate(vessel, w, c.froude, &options(w)),
+                Err(e) => Err(e.clone()),
+            };
             progress(done.fetch_add(1, Ordering::Relaxed) + 1, cases.len());
-            Ok(out)
+            out
         })
         .collect()
 }

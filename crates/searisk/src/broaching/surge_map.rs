@@ -126,16 +126,33 @@ pub fn surf_riding_map(
     surge_force: &(dyn Fn(f64, f64) -> Result<f64> + Sync),
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<Zone>> {
+    surf_riding_map_each(model, length, g, cases, timing, surge_force, progress)
+        .into_iter()
+        .collect()
+}
+
+/// [`surf_riding_map`] with each case's own result: a failed case is recorded as its error and
+/// the others still run.
+pub fn surf_riding_map_each(
+    model: &SurgeModel,
+    length: f64,
+    g: f64,
+    cases: &[MapCase],
+    timing: &RunTiming,
+    surge_force: &(dyn Fn(f64, f64) -> Result<f64> + Sync),
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Vec<Result<Zone>> {
     let done = AtomicUsize::new(0);
     cases
         .par_iter()
         .map(|c| {
             let lambda = c.lambda_over_l * length;
-            let f = surge_force(lambda, c.steepness * lambda)?;
-            let n = model.rate_for_speed(c.froude * (g * length).sqrt())?;
-            let z = classify(model, f, lambda, n, g, timing)?;
+            let z = surge_force(lambda, c.steepness * lambda).and_then(|f| {
+                let n = model.rate_for_speed(c.froude * (g * length).sqrt())?;
+                classify(model, f, lambda, n, g, timing)
+            });
             progress(done.fetch_add(1, Ordering::Relaxed) + 1, cases.len());
-            Ok(z)
+            z
         })
         .collect()
 }
