@@ -71,7 +71,7 @@ pub enum SmithFactor {
 }
 
 /// Validated ship particulars, in SI units. Construct with [`Ship::from_toml`] or
-/// [`Ship::from_file`]; every field has passed its range check.
+/// [`Ship::from_spec`]; every field has passed its range check.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Ship {
     /// Name.
@@ -129,6 +129,13 @@ pub struct Ship {
     pub points: Vec<Point>,
 }
 
+impl TryFrom<&ShipFile> for Ship {
+    type Error = Error;
+    fn try_from(file: &ShipFile) -> Result<Ship> {
+        Ship::from_spec(file)
+    }
+}
+
 /// Largest Froude number the closed-form model accepts (docs/decisions.md#d-cf-12).
 pub const MAX_FROUDE: f64 = 1.0;
 
@@ -137,11 +144,12 @@ impl Ship {
     /// (syntax, unknown or missing keys) or the field, value and allowed range.
     pub fn from_toml(text: &str) -> Result<Ship> {
         let file: ShipFile = toml::from_str(text).map_err(|e| Error::Parse(e.to_string()))?;
-        Ship::from_file(&file)
+        Ship::from_spec(&file)
     }
 
-    /// Validates a parsed ship file and converts it to SI.
-    pub fn from_file(file: &ShipFile) -> Result<Ship> {
+    /// Validates a ship file's tables (parsed from TOML, or built by a program) and converts them
+    /// to SI. Also available as `Ship::try_from(&ShipFile)`.
+    pub fn from_spec(file: &ShipFile) -> Result<Ship> {
         let s = &file.ship;
         if s.name.trim().is_empty() {
             return Err(Error::Missing {

@@ -1,5 +1,5 @@
 //! Property tests over the valid input space (issue 11, item 3): ships generated over the ranges
-//! `Ship::from_file` accepts, speeds 0 … Fn 0.8, headings 0–360° and wave frequencies
+//! `Ship::from_spec` accepts, speeds 0 … Fn 0.8, headings 0–360° and wave frequencies
 //! 0.05–4 rad/s. Each property states its tolerance and why.
 //!
 //! The ships are made from the built-in SuperSeaCat 3 file (`searisk::ship::SSC3_TOML`) by
@@ -30,7 +30,7 @@ fn config() -> ProptestConfig {
 }
 
 /// Main particulars as ratios, so that every combination is inside the ranges of
-/// `Ship::from_file`: B₀ ≤ L, T ≤ B₀, 0.3 < C_B ≤ 1, C_B ≤ C_wp ≤ 1, k_yy ≤ L, k_xx ≤ B₀, points
+/// `Ship::from_spec`: B₀ ≤ L, T ≤ B₀, 0.3 < C_B ≤ 1, C_B ≤ C_wp ≤ 1, k_yy ≤ L, k_xx ≤ B₀, points
 /// within ±L/2, ±B₀ and −T … L. C_B·B₀/T ≤ 10 stays clear of the 4π band that D-CF-5 rejects.
 #[derive(Debug, Clone)]
 struct Particulars {
@@ -168,7 +168,7 @@ fn ship_file(p: &Particulars) -> ShipFile {
 }
 
 fn ship(p: &Particulars) -> Ship {
-    Ship::from_file(&ship_file(p)).unwrap_or_else(|e| panic!("{p:?} is valid input: {e}"))
+    Ship::from_spec(&ship_file(p)).unwrap_or_else(|e| panic!("{p:?} is valid input: {e}"))
 }
 
 /// Amidships on the waterline (heave, pitch, roll, VBM) and every point of the ship.

@@ -106,11 +106,11 @@ mod tests {
     #[test]
     fn variants_keep_the_cog_and_scale_what_follows() {
         let base = base_file(SSC3_TOML).unwrap();
-        let ship0 = Ship::from_file(&base).unwrap();
+        let ship0 = Ship::from_spec(&base).unwrap();
         let mut f = base.clone();
         apply(&mut f, "breadth_waterline_m", 14.2 * 1.2).unwrap();
         apply(&mut f, "draught_m", 2.6 * 0.8).unwrap();
-        let s = Ship::from_file(&f).unwrap();
+        let s = Ship::from_spec(&f).unwrap();
         // Δ follows C_B L B T.
         // (The base file gives both Δ and C_B, which agree to 0.07 %.)
         assert!((s.displacement / ship0.displacement - 1.2 * 0.8).abs() < 1e-3);

@@ -110,7 +110,7 @@ pub fn variants(base_toml: &str) -> Result<Vec<Variant>> {
             out.push(Variant {
                 name,
                 title,
-                ship: Ship::from_file(&f)?,
+                ship: Ship::from_spec(&f)?,
                 factors: (fb, ft),
             });
         }

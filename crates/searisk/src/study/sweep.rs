@@ -180,7 +180,7 @@ pub fn variants(base: &ShipFile, grid: &BTreeMap<String, Vec<f64>>) -> Result<Ve
         for (key, v) in &values {
             apply(&mut f, key, *v)?;
         }
-        let ship = Ship::from_file(&f).map_err(|e| {
+        let ship = Ship::from_spec(&f).map_err(|e| {
             let desc: Vec<String> = values.iter().map(|(k, v)| format!("{k} = {v}")).collect();
             Error::Inconsistent(format!("variant {} ({}): {e}", k + 1, desc.join(", ")))
         })?;
