@@ -42,7 +42,8 @@ pub fn load_ship_or_builtin(
 /// Sets the viscous roll damping fraction μ from `--roll-damping-fraction` (0 to 1).
 pub fn apply_roll_damping(ship: &mut Ship, mu: Option<f64>) -> Result<()> {
     if let Some(mu) = mu {
-        ship.roll.damping_fraction = searisk::error::require_in(
+        // The option's name in the error; the setter checks the same range.
+        searisk::error::require_in(
             "--roll-damping-fraction",
             mu,
             0.0,
@@ -50,7 +51,7 @@ pub fn apply_roll_damping(ship: &mut Ship, mu: Option<f64>) -> Result<()> {
             false,
             "of critical",
         )?;
-        ship.roll.damping_given = true;
+        ship.set_roll_damping_fraction(mu)?;
     }
     Ok(())
 }
@@ -155,9 +156,9 @@ pub fn speed(ship: &Ship, kn: f64) -> Result<f64> {
     ship.check_speed("--speed-kn", v).map_err(|_| {
         anyhow::anyhow!(
             "--speed-kn = {kn} is out of range: allowed 0 to {:.1} kn (Froude number 0 to {} for Lpp {} m)",
-            searisk::units::ms_to_knots(searisk::ship::MAX_FROUDE * (ship.g * ship.lpp).sqrt()),
+            searisk::units::ms_to_knots(searisk::ship::MAX_FROUDE * (ship.g() * ship.lpp()).sqrt()),
             searisk::ship::MAX_FROUDE,
-            ship.lpp
+            ship.lpp()
         )
     })
 }

@@ -22,7 +22,7 @@ fn benches(c: &mut Criterion) {
     let hull = ship.generated_hull().unwrap().unwrap();
     let surge = ship.surge_model().unwrap().unwrap();
     let force = |lam: f64, h: f64| {
-        searisk::broaching::surf_riding::surge_force_amplitude(&hull, ship.rho, ship.g, lam, h)
+        searisk::broaching::surf_riding::surge_force_amplitude(&hull, ship.rho(), ship.g(), lam, h)
     };
     let cases: Vec<searisk::broaching::surge_map::MapCase> = (0..40)
         .flat_map(|i| {
@@ -41,8 +41,8 @@ fn benches(c: &mut Criterion) {
             black_box(
                 searisk::broaching::surge_map::surf_riding_map(
                     &surge,
-                    ship.lpp,
-                    ship.g,
+                    ship.lpp(),
+                    ship.g(),
                     &cases,
                     &timing,
                     &force,
@@ -54,7 +54,7 @@ fn benches(c: &mut Criterion) {
     });
 
     let vessel = Vessel::new(&ship, &hull).unwrap();
-    let lambda = 1.5 * ship.lpp;
+    let lambda = 1.5 * ship.lpp();
     let heading = 20f64.to_radians();
     let wave = vessel.prepare(lambda, 0.05 * lambda, heading).unwrap();
     let opts = RunOptions::default();

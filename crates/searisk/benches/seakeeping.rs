@@ -40,7 +40,7 @@ fn benches(c: &mut Criterion) {
     let omegas: Vec<f64> = (0..200).map(|i| 0.05 + i as f64 * 0.02).collect();
     let n = Quantity::ALL.len();
     let mut out = vec![Complex64::default(); omegas.len() * n];
-    let fp = searisk::seakeeping::Position::from(&ship.points[ship.point_index("FP").unwrap()]);
+    let fp = searisk::seakeeping::Position::from(&ship.points()[ship.point_index("FP").unwrap()]);
     c.bench_function("rao_curve_200", |b| {
         b.iter(|| {
             for (i, &w) in omegas.iter().enumerate() {
@@ -68,7 +68,7 @@ fn benches(c: &mut Criterion) {
     });
     group.finish();
 
-    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp).unwrap();
+    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp()).unwrap();
     let sea = |period| SeaModel {
         period,
         gamma: 3.3,

@@ -40,6 +40,7 @@ use crate::error::{require_in, require_positive, Error, Result};
 use crate::hull::generator::{generate, Particulars};
 use crate::hull::{Hull, SectionFamily};
 
+mod access;
 mod point;
 pub mod spec;
 use crate::units::{froude_number, knots_to_ms, GRAVITY, RHO_SEAWATER};
@@ -71,62 +72,68 @@ pub enum SmithFactor {
 }
 
 /// Validated ship particulars, in SI units. Construct with [`Ship::from_toml`] or
-/// [`Ship::from_spec`]; every field has passed its range check.
+/// [`Ship::from_spec`]; every field has passed its range check, and the fields are private, so
+/// it keeps what its validation passed (read them with the accessors of the same names):
+///
+/// ```compile_fail
+/// let mut s = searisk::Ship::from_toml(searisk::ship::SSC3_TOML).unwrap();
+/// s.gm_t = -1.0;
+/// ```
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Ship {
     /// Name.
-    pub name: String,
+    pub(crate) name: String,
     /// Length between perpendiculars L [m].
-    pub lpp: f64,
+    pub(crate) lpp: f64,
     /// Maximum waterline breadth B₀ [m].
-    pub breadth: f64,
+    pub(crate) breadth: f64,
     /// Draught T [m].
-    pub draught: f64,
+    pub(crate) draught: f64,
     /// Block coefficient C_B [-].
-    pub block_coefficient: f64,
+    pub(crate) block_coefficient: f64,
     /// Displacement Δ as a mass [kg].
-    pub displacement: f64,
+    pub(crate) displacement: f64,
     /// Waterplane coefficient C_wp [-].
-    pub waterplane_coefficient: f64,
+    pub(crate) waterplane_coefficient: f64,
     /// KG [m].
-    pub kg: f64,
+    pub(crate) kg: f64,
     /// GM_T [m].
-    pub gm_t: f64,
+    pub(crate) gm_t: f64,
     /// Pitch radius of gyration [m]. The closed-form box model does not use it (a homogeneous
     /// box has k_yy = L/√12); it is kept for the time-domain models.
-    pub radius_gyration_pitch: f64,
+    pub(crate) radius_gyration_pitch: f64,
     /// Roll radius of gyration [m].
-    pub radius_gyration_roll: f64,
+    pub(crate) radius_gyration_roll: f64,
     /// Service speed [m/s].
-    pub service_speed: Option<f64>,
+    pub(crate) service_speed: Option<f64>,
     /// Maximum speed [m/s].
-    pub max_speed: Option<f64>,
+    pub(crate) max_speed: Option<f64>,
     /// Moulded breadth [m].
-    pub breadth_moulded: Option<f64>,
+    pub(crate) breadth_moulded: Option<f64>,
     /// Depth [m].
-    pub depth: Option<f64>,
+    pub(crate) depth: Option<f64>,
     /// LCG from amidships, forward positive [m].
-    pub lcg: Option<f64>,
+    pub(crate) lcg: Option<f64>,
     /// Water density ρ [kg/m³].
-    pub rho: f64,
+    pub(crate) rho: f64,
     /// Gravity g [m/s²].
-    pub g: f64,
+    pub(crate) g: f64,
     /// Smith correction factor option.
-    pub smith_factor: SmithFactor,
+    pub(crate) smith_factor: SmithFactor,
     /// Roll options (`[roll]`): natural period, viscous and quadratic damping.
-    pub roll: RollOptions,
+    pub(crate) roll: RollOptions,
     /// Hull geometry source (`[hull]`), if given.
-    pub hull: Option<HullSource>,
+    pub(crate) hull: Option<HullSource>,
     /// The `[propulsion]` table as written, validated by the broaching models that use it
     /// (`Ship::surge_model`).
-    pub propulsion_table: Option<PropulsionSpec>,
+    pub(crate) propulsion_table: Option<PropulsionSpec>,
     /// The `[manoeuvring]` table as written (`Ship::manoeuvring`; none: estimated from the
     /// main particulars).
-    pub manoeuvring_table: Option<ManoeuvringSpec>,
+    pub(crate) manoeuvring_table: Option<ManoeuvringSpec>,
     /// The `[steering]` table as written (`Ship::steering`; none: defaults for the size).
-    pub steering_table: Option<SteeringSpec>,
+    pub(crate) steering_table: Option<SteeringSpec>,
     /// Named points.
-    pub points: Vec<Point>,
+    pub(crate) points: Vec<Point>,
 }
 
 impl TryFrom<&ShipFile> for Ship {

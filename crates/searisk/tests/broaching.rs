@@ -29,10 +29,10 @@ fn following_seas_reduce_to_the_surge_equation_and_its_melnikov_threshold() {
     let (ship, v) = vessel(SSC3_TOML);
     let hull = ship.generated_hull().unwrap().unwrap();
     let (r, s) = (1.25, 0.05);
-    let lambda = r * ship.lpp;
-    let f = surge_force_amplitude(&hull, ship.rho, ship.g, lambda, s * lambda).unwrap();
+    let lambda = r * ship.lpp();
+    let f = surge_force_amplitude(&hull, ship.rho(), ship.g(), lambda, s * lambda).unwrap();
     let surge = ship.surge_model().unwrap().unwrap();
-    let mel = melnikov_threshold(&surge, f, lambda, ship.lpp, ship.g).unwrap();
+    let mel = melnikov_threshold(&surge, f, lambda, ship.lpp(), ship.g()).unwrap();
     let case = v.prepare(lambda, s * lambda, 0.0).unwrap();
     let long = RunTiming::default();
     let opts = RunOptions {
@@ -49,9 +49,9 @@ fn following_seas_reduce_to_the_surge_equation_and_its_melnikov_threshold() {
         let froude = factor * mel.froude;
         let out = simulate(&v, &case, froude, &opts).unwrap();
         let n = surge
-            .rate_for_speed(froude * (ship.g * ship.lpp).sqrt())
+            .rate_for_speed(froude * (ship.g() * ship.lpp()).sqrt())
             .unwrap();
-        let one = classify(&surge, f, lambda, n, ship.g, &long).unwrap();
+        let one = classify(&surge, f, lambda, n, ship.g(), &long).unwrap();
         assert_eq!(out.zone, one, "Fn {froude:.4} (Melnikov {:.4})", mel.froude);
         let want = if factor < 1.0 {
             Zone::None
@@ -76,7 +76,9 @@ fn following_seas_reduce_to_the_surge_equation_and_its_melnikov_threshold() {
 #[test]
 fn calm_water_keeps_course_and_speed_in_both_models() {
     let (ship, v) = vessel(NAVAL);
-    let case = v.prepare(1.5 * ship.lpp, 0.0, 20f64.to_radians()).unwrap();
+    let case = v
+        .prepare(1.5 * ship.lpp(), 0.0, 20f64.to_radians())
+        .unwrap();
     for model in [ModelKind::FourDof, ModelKind::RollYaw] {
         let out = simulate(
             &v,
@@ -101,7 +103,7 @@ fn mirrored_headings_give_mirrored_motions() {
     // round-off is not, and the motions amplify it, hence the 1e-3 tolerances.
     for text in [NAVAL, SSC3_TOML] {
         let (ship, v) = vessel(text);
-        let lambda = 1.5 * ship.lpp;
+        let lambda = 1.5 * ship.lpp();
         let opts = RunOptions {
             timing: Timing {
                 duration: 120.0,
@@ -172,14 +174,14 @@ fn naval_vessel_broaches_in_steep_quartering_seas_and_not_in_gentle_ones() {
     // Broaching sets in at or below the surf-riding threshold of the same wave
     // (docs/decisions.md#k-br item 7).
     let hull = ship.generated_hull().unwrap().unwrap();
-    let lambda = 1.5 * ship.lpp;
-    let f = surge_force_amplitude(&hull, ship.rho, ship.g, lambda, 0.1 * lambda).unwrap();
+    let lambda = 1.5 * ship.lpp();
+    let f = surge_force_amplitude(&hull, ship.rho(), ship.g(), lambda, 0.1 * lambda).unwrap();
     let mel = melnikov_threshold(
         &ship.surge_model().unwrap().unwrap(),
         f,
         lambda,
-        ship.lpp,
-        ship.g,
+        ship.lpp(),
+        ship.g(),
     )
     .unwrap();
     assert!(
@@ -201,7 +203,7 @@ fn naval_vessel_broaches_in_steep_quartering_seas_and_not_in_gentle_ones() {
 #[test]
 fn capsize_stops_the_run_at_the_set_angle_and_roll_yaw_holds_speed_and_phase() {
     let (ship, v) = vessel(SSC3_TOML);
-    let lambda = 1.5 * ship.lpp;
+    let lambda = 1.5 * ship.lpp();
     let case = v.prepare(lambda, 0.1 * lambda, 20f64.to_radians()).unwrap();
     let limit = 10f64.to_radians();
     let out = simulate(

@@ -18,7 +18,7 @@ fn max_ratio(ship: &Ship, set: &CriteriaSet, sea: &SeaModel, hs: f64, v: f64, nu
     let plan = Plan::new(set, ship).unwrap();
     let st = ShortTerm::new(
         ship,
-        &sea.sea_state(hs, ship.g).unwrap(),
+        &sea.sea_state(hs, ship.g()).unwrap(),
         sea.grid.clone(),
         plan.responses().to_vec(),
     )
@@ -45,7 +45,7 @@ fn root_search_on_known_functions() {
 #[test]
 fn scaled_fast_path_agrees_with_direct_computation_at_the_limit() {
     let ship = Ship::from_toml(SSC3_TOML).unwrap();
-    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp).unwrap();
+    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp()).unwrap();
     let sea = SeaModel {
         period: PeriodRule::PeakPeriod(7.0),
         gamma: 3.3,
@@ -85,7 +85,7 @@ fn scaled_fast_path_agrees_with_direct_computation_at_the_limit() {
 fn steepness_rule_and_quadratic_damping_use_the_direct_path() {
     let text = format!("{SSC3_TOML}\n[roll]\nquadratic_damping_kn_m_s2 = 5.0e4\n");
     let ship = Ship::from_toml(&text).unwrap();
-    let set = CriteriaSet::builtin("nordforsk-transit-passengers", ship.lpp).unwrap();
+    let set = CriteriaSet::builtin("nordforsk-transit-passengers", ship.lpp()).unwrap();
     let sea = SeaModel {
         period: PeriodRule::Steepness(1.0 / 30.0),
         gamma: 3.3,
@@ -104,7 +104,7 @@ fn steepness_rule_and_quadratic_damping_use_the_direct_path() {
 #[test]
 fn percentage_operability_weights_the_scatter_diagram() {
     let ship = Ship::from_toml(SSC3_TOML).unwrap();
-    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp).unwrap();
+    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp()).unwrap();
     let grid = FrequencyGrid::simpson(0.05, 4.0, 200).unwrap();
     let speeds = [knots_to_ms(38.0)];
     let headings = [180f64.to_radians(), 90f64.to_radians()];

@@ -174,7 +174,7 @@ fn ship(p: &Particulars) -> Ship {
 /// Amidships on the waterline (heave, pitch, roll, VBM) and every point of the ship.
 fn positions(ship: &Ship) -> Vec<Position> {
     std::iter::once(Position::default())
-        .chain(ship.points.iter().map(Position::from))
+        .chain(ship.points().iter().map(Position::from))
         .collect()
 }
 
@@ -194,7 +194,7 @@ fn is_roll(q: Quantity) -> bool {
 }
 
 fn speed(ship: &Ship, froude: f64) -> f64 {
-    froude * (ship.g * ship.lpp).sqrt()
+    froude * (ship.g() * ship.lpp()).sqrt()
 }
 
 fn sea(hs: f64, tp: f64, gamma: f64, spreading: Option<i64>) -> SeaState {
@@ -415,7 +415,7 @@ proptest! {
         let omega = 1e-3;
         let r = m.evaluate(omega, 0.0, heading_deg.to_radians());
         let k = r.kin.k;
-        let tol = 10.0 * k * (ship.lpp + ship.breadth + ship.draught);
+        let tol = 10.0 * k * (ship.lpp() + ship.breadth() + ship.draught());
         let heave = r.value(Quantity::Heave, &Position::default());
         prop_assert!((heave - 1.0).norm() <= tol, "heave {heave} (β {heading_deg}°)");
         let slope = searisk::Complex64::new(0.0, k * r.kin.cos_beta);
@@ -445,15 +445,15 @@ proptest! {
         let m = ResponseModel::new(&ship);
         let (v, beta) = (speed(&ship, froude), heading_deg.to_radians());
         let long = m.evaluate(1e-3, v, beta);
-        let tol = 10.0 * long.kin.k * (ship.lpp + ship.breadth + ship.draught);
+        let tol = 10.0 * long.kin.k * (ship.lpp() + ship.breadth() + ship.draught());
         for pos in positions(&ship) {
             let r = long.value(Quantity::RelativeMotion, &pos).norm();
             prop_assert!(r <= tol, "long waves: Φ_r {r} > {tol} at {pos:?} (β {heading_deg}°)");
         }
         let cos_beta = beta.cos().abs();
         if cos_beta >= 0.1 {
-            let k = (20.0 / (cos_beta * ship.draught)).max(100.0);
-            let mut omega = (k * ship.g).sqrt();
+            let k = (20.0 / (cos_beta * ship.draught())).max(100.0);
+            let mut omega = (k * ship.g()).sqrt();
             while m.evaluate(omega, v, beta).kin.omega_e.abs() < 20.0 {
                 omega *= 2.0;
             }
@@ -511,7 +511,7 @@ proptest! {
         let ship = ship(&p);
         let m = ResponseModel::new(&ship);
         let (v, beta) = (speed(&ship, froude), heading_deg.to_radians());
-        let w0 = zero_encounter_frequency(v, beta, ship.g).expect("V cos β > 0");
+        let w0 = zero_encounter_frequency(v, beta, ship.g()).expect("V cos β > 0");
         let at_zero = m.evaluate(w0, v, beta);
         // α = 1 − ωV cos β/g to rounding: |ϖ| a few ulps of ω.
         prop_assert!(at_zero.kin.omega_e.abs() <= 1e-12 * w0, "ϖ = {}", at_zero.kin.omega_e);
@@ -541,7 +541,7 @@ fn generated_ships_include_ships_outside_the_roll_fit_range() {
     for _ in 0..200 {
         let p = s.new_tree(&mut runner).unwrap().current();
         let ship = ship(&p);
-        let bt = ship.waterplane_coefficient * ship.breadth / ship.draught;
+        let bt = ship.waterplane_coefficient() * ship.breadth() / ship.draught();
         if (3.0..=6.0).contains(&bt) {
             inside += 1;
         } else {

@@ -40,7 +40,7 @@ fn leg(hours: f64, cells: Vec<RawCell>, beta_deg: f64, kn: f64) -> Leg {
 #[test]
 fn one_sea_state_reproduces_the_short_term_rates() {
     let ship = Ship::from_toml(SSC3_TOML).unwrap();
-    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp).unwrap();
+    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp()).unwrap();
     let (hs, tz, kn, beta) = (2.0, 6.5, 30.0, 150.0);
     let cell = RawCell {
         hs_m: hs,
@@ -78,8 +78,8 @@ fn one_sea_state_reproduces_the_short_term_rates() {
     )
     .unwrap();
     let m = st.moments(knots_to_ms(kn), beta.to_radians());
-    let v_cr = slamming_threshold_velocity(ship.lpp, ship.g);
-    let rate = slamming(&m[0], ship.points[fp].local_draught.unwrap(), v_cr).count(3600.0);
+    let v_cr = slamming_threshold_velocity(ship.lpp(), ship.g());
+    let rate = slamming(&m[0], ship.points()[fp].local_draught.unwrap(), v_cr).count(3600.0);
     let ev = |n: &str| lt.events.iter().find(|e| e.name == n).unwrap();
     let s = ev("slamming@FP");
     assert!(
@@ -102,7 +102,7 @@ fn one_sea_state_reproduces_the_short_term_rates() {
 #[test]
 fn legs_weigh_by_their_hours_and_cells_by_probability() {
     let ship = Ship::from_toml(SSC3_TOML).unwrap();
-    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp).unwrap();
+    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp()).unwrap();
     let a = RawCell {
         hs_m: 1.5,
         tz_s: 5.5,
@@ -160,7 +160,7 @@ fn legs_weigh_by_their_hours_and_cells_by_probability() {
 #[test]
 fn speed_reduction_meets_the_set_and_costs_time() {
     let ship = Ship::from_toml(SSC3_TOML).unwrap();
-    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp).unwrap();
+    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp()).unwrap();
     // A rough head sea at 40 kn fails the fast-craft set.
     let cell = RawCell {
         hs_m: 3.5,
@@ -272,7 +272,7 @@ schedule_cost_per_hour = 100.0
         1000.0
     );
     let ship = Ship::from_toml(SSC3_TOML).unwrap();
-    let set = CriteriaSet::builtin(&p.criteria, ship.lpp).unwrap();
+    let set = CriteriaSet::builtin(&p.criteria, ship.lpp()).unwrap();
     let lt = long_term(
         &ship,
         &set,
@@ -347,7 +347,7 @@ fn four_dof_loss_of_control_weighs_the_zones_of_the_local_waves() {
     let hull = ship.generated_hull().unwrap().unwrap();
     let vessel = Vessel::new(&ship, &hull).unwrap();
     let fn_cr = surf_riding_grid(&ship, &hull).unwrap().unwrap();
-    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp).unwrap();
+    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp()).unwrap();
     let (hs, tz, kn) = (3.0, 7.5, 30.0);
     let cell = RawCell {
         hs_m: hs,
@@ -408,8 +408,8 @@ fn four_dof_loss_of_control_weighs_the_zones_of_the_local_waves() {
                     k.lambda_over_l,
                     hs,
                     tz,
-                    ship.lpp,
-                    ship.g,
+                    ship.lpp(),
+                    ship.g(),
                     (0.0275, 0.5),
                 )
             })

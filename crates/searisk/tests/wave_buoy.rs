@@ -92,7 +92,7 @@ fn sea_state_is_recovered_from_heave_pitch_roll_and_bow_acceleration() {
 #[test]
 fn roll_damping_is_calibrated_from_a_roll_record() {
     let mut ship = Ship::from_toml(SSC3_TOML).unwrap();
-    ship.roll.damping_fraction = 0.12;
+    ship.set_roll_damping_fraction(0.12).unwrap();
     let roll = [ResponseId {
         quantity: Quantity::Roll,
         point: None,
@@ -109,7 +109,7 @@ fn roll_damping_is_calibrated_from_a_roll_record() {
     };
     let (_, series) = simulate(&ship, &sea, &roll, &spec).unwrap();
     let (df, p) = band_powers(&series[0], spec.fs);
-    ship.roll.damping_fraction = 0.05;
+    ship.set_roll_damping_fraction(0.05).unwrap();
     let grid = FrequencyGrid::simpson(0.2, 2.5, 400).unwrap();
     let condition = Condition {
         sea: &sea,

@@ -138,7 +138,7 @@ type Curve = Box<dyn Fn(&searisk::seakeeping::FrequencyResponse) -> f64>;
 fn focus_point(ship: &Ship) -> Option<PointId> {
     ship.point_index("FP").ok().or_else(|| {
         ship.point_ids()
-            .max_by(|&a, &b| ship.points[a].x.total_cmp(&ship.points[b].x))
+            .max_by(|&a, &b| ship.points()[a].x.total_cmp(&ship.points()[b].x))
     })
 }
 
@@ -162,7 +162,7 @@ pub fn run(a: &AssessArgs) -> Result<String> {
     })?;
     bar.finish_and_clear();
 
-    let mut extra = vec![format!("ship: {}", ship.name)];
+    let mut extra = vec![format!("ship: {}", ship.name())];
     extra.extend(sea_header(&cfg.sea, &cfg.grid, cfg.exposure / 3600.0));
     extra.push(roll_header(ship));
     extra.push(crate::commands::common::MSI_NOTE.to_string());
@@ -201,36 +201,36 @@ pub fn run(a: &AssessArgs) -> Result<String> {
         .into_iter()
         .collect();
     for &p in &acc_points {
-        scols.push(format!("acc_rms_{}_m_s2", ship.points[p].name));
+        scols.push(format!("acc_rms_{}_m_s2", ship.points()[p].name));
     }
     let bridge = ship.point_index("bridge").ok();
     if let Some(p) = bridge {
-        scols.push(format!("lat_acc_rms_{}_m_s2", ship.points[p].name));
+        scols.push(format!("lat_acc_rms_{}_m_s2", ship.points()[p].name));
     }
     let passengers: Vec<PointId> = ship
         .point_ids()
-        .filter(|&p| ship.points[p].passenger)
+        .filter(|&p| ship.points()[p].passenger)
         .collect();
     for &p in &passengers {
-        scols.push(format!("msi_{}", ship.points[p].name));
+        scols.push(format!("msi_{}", ship.points()[p].name));
     }
     let slam_points: Vec<PointId> = ship
         .point_ids()
-        .filter(|&p| ship.points[p].local_draught.is_some())
+        .filter(|&p| ship.points()[p].local_draught.is_some())
         .collect();
     let green_points: Vec<PointId> = ship
         .point_ids()
-        .filter(|&p| ship.points[p].freeboard.is_some())
+        .filter(|&p| ship.points()[p].freeboard.is_some())
         .collect();
     scols.extend(
         slam_points
             .iter()
-            .map(|&p| format!("slams_per_h_{}", ship.points[p].name)),
+            .map(|&p| format!("slams_per_h_{}", ship.points()[p].name)),
     );
     scols.extend(
         green_points
             .iter()
-            .map(|&p| format!("green_per_h_{}", ship.points[p].name)),
+            .map(|&p| format!("green_per_h_{}", ship.points()[p].name)),
     );
     scols.push("vbm_mpm_MN_m".into());
     let scol_refs: Vec<&str> = scols.iter().map(String::as_str).collect();
@@ -266,7 +266,10 @@ pub fn run(a: &AssessArgs) -> Result<String> {
     let model = ResponseModel::new(ship);
     let omegas: Vec<f64> = (0..=160).map(|i| 0.1 + i as f64 * 0.0225).collect();
     let mut rao = Table::new(
-        header(&[format!("ship: {}; head seas (heading 180 deg)", ship.name)]),
+        header(&[format!(
+            "ship: {}; head seas (heading 180 deg)",
+            ship.name()
+        )]),
         &[&["speed_kn"][..], &RAO_COLUMNS[..]].concat(),
     );
     let points: Vec<PointId> = ship.point_ids().collect();
@@ -286,7 +289,7 @@ pub fn run(a: &AssessArgs) -> Result<String> {
             }
         }
         let label = format!("{} kn", format_num(cfg.speeds_kn[i]));
-        let xf = fp.map_or(0.0, |p| ship.points[p].x);
+        let xf = fp.map_or(0.0, |p| ship.points()[p].x);
         let curves: [Curve; 4] = [
             Box::new(|fr| fr.vertical.heave.norm()),
             Box::new(|fr| fr.vertical.pitch.norm().to_degrees()),
@@ -300,7 +303,7 @@ pub fn run(a: &AssessArgs) -> Result<String> {
             });
         }
     }
-    let fpn = fp.map_or("amidships".to_string(), |p| ship.points[p].name.clone());
+    let fpn = fp.map_or("amidships".to_string(), |p| ship.points()[p].name.clone());
     let titles = [
         ("Heave", "heave [m/m]"),
         ("Pitch", "pitch [deg/m]"),
@@ -319,7 +322,7 @@ pub fn run(a: &AssessArgs) -> Result<String> {
         })
         .collect();
     let rao_svg = plot::panels(
-        &format!("{}: head-sea transfer functions", ship.name),
+        &format!("{}: head-sea transfer functions", ship.name()),
         &panels,
         2,
     )?;
@@ -349,14 +352,17 @@ pub fn run(a: &AssessArgs) -> Result<String> {
     let polar_svg = plot::polar(
         &format!(
             "{}: RMS vertical acceleration at {fpn} (Hs {} m, Tp {} s, cos^{})",
-            ship.name, a.hs, a.tp, a.spreading_n
+            ship.name(),
+            a.hs,
+            a.tp,
+            a.spreading_n
         ),
         "m/s²",
         &polar_series,
     )?;
 
     // Operability polar for the criteria set, in the same sea shape (Tp, γ, spreading).
-    let set = inputs::criteria_set(&a.set, ship.lpp)?;
+    let set = inputs::criteria_set(&a.set, ship.lpp())?;
     let study = Study::new(
         ship.clone(),
         set,

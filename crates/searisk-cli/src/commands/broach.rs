@@ -205,7 +205,7 @@ pub(crate) struct Loaded {
 /// Loads the ship, its hull and its broaching model.
 pub(crate) fn load(path: &std::path::Path) -> Result<Loaded> {
     let ship = crate::inputs::load_ship(path)?;
-    if ship.propulsion_table.is_none() {
+    if ship.propulsion_table().is_none() {
         bail!(
             "{}: the broaching models need a [propulsion] table (docs/ship-file.md)",
             path.display()
@@ -234,7 +234,7 @@ pub(crate) fn wave(ship: &Ship, steepness: f64, lambda_over_l: f64) -> Result<(f
         false,
         "(0 to 1/7, the breaking limit)",
     )?;
-    let lambda = r * ship.lpp;
+    let lambda = r * ship.lpp();
     Ok((lambda, s * lambda))
 }
 
@@ -251,7 +251,7 @@ fn coefficient_source(l: &Loaded) -> String {
             .to_string()
     } else {
         l.ship
-            .manoeuvring_table
+            .manoeuvring_table()
             .as_ref()
             .and_then(|m| m.source.clone())
             .unwrap_or_else(|| "from the ship file".into())
@@ -279,13 +279,13 @@ pub fn run(a: &BroachArgs) -> Result<String> {
         ..rule.apply(opts, &case)
     };
     let out = simulate(&l.vessel, &case, a.froude, &opts)?;
-    let f = surge_force_amplitude(&l.hull, l.ship.rho, l.ship.g, lambda, height)?;
-    let fn_cr = melnikov_threshold(&l.vessel.surge, f, lambda, l.ship.lpp, l.ship.g)?.froude;
+    let f = surge_force_amplitude(&l.hull, l.ship.rho(), l.ship.g(), lambda, height)?;
+    let fn_cr = melnikov_threshold(&l.vessel.surge, f, lambda, l.ship.lpp(), l.ship.g())?.froude;
     if let (Some(path), Some(tr)) = (&a.trace, &out.trace) {
         write_atomic(path, trace_csv(&l, &case, tr)?.as_bytes())?;
         let title = format!(
             "{}: {} in H/λ = {}, λ/L = {}, Fn = {}, heading {}° — {}",
-            l.ship.name,
+            l.ship.name(),
             opts.model.name(),
             a.hs_over_lambda,
             a.lambda_over_l,
@@ -331,7 +331,7 @@ pub fn run(a: &BroachArgs) -> Result<String> {
     let event = out.event_time;
     if a.format == Format::Json {
         let mut m = serde_json::Map::new();
-        m.insert("ship".into(), l.ship.name.clone().into());
+        m.insert("ship".into(), l.ship.name().into());
         m.insert("zone".into(), out.zone.name().into());
         m.insert("model".into(), opts.model.name().into());
         for (k, v, _) in &rows {
@@ -350,7 +350,7 @@ pub fn run(a: &BroachArgs) -> Result<String> {
         header(&[
             format!(
                 "ship: {}; broaching model {}",
-                l.ship.name,
+                l.ship.name(),
                 opts.model.name()
             ),
             "broaching heading: 0 deg = waves from dead astern, positive = bow to port".into(),
@@ -379,7 +379,7 @@ fn trace_csv(
 ) -> Result<String> {
     let mut t = Table::new(
         header(&[
-            format!("ship: {}; broaching time history", l.ship.name),
+            format!("ship: {}; broaching time history", l.ship.name()),
             "xi: position of the model origin from a wave trough, forward +; roll starboard down +; heading from the wave direction, bow to port +".into(),
         ]),
         &[

@@ -101,7 +101,7 @@ pub fn run(a: &BroachMapArgs) -> Result<String> {
         .filter_map(|(c, o)| o.as_ref().ok().map(|o| (*c, o.clone())))
         .unzip();
     let extra = [
-        format!("ship: {}; broaching model {}; {}", l.ship.name, opts.model.name(), coefficient_note(&l)),
+        format!("ship: {}; broaching model {}; {}", l.ship.name(), opts.model.name(), coefficient_note(&l)),
         "heading_deg: commanded, 0 = waves from dead astern; fn: nominal calm-water Froude number".into(),
         format!(
             "runs of {} s, wave ramped in over {} s; broaching beyond {} deg with the steering saturated",
@@ -217,14 +217,14 @@ fn map_svg(
         .filter(|(c, _)| c.lambda_over_l == r && c.heading == h.to_radians())
         .map(|(c, o)| (c.froude, c.steepness, o.zone as usize))
         .collect();
-    let lam = r * l.ship.lpp;
+    let lam = r * l.ship.lpp();
     let melnikov: Vec<(f64, f64)> = sgrid
         .values()
         .iter()
         .map(|&s| {
-            let f = surge_force_amplitude(&l.hull, l.ship.rho, l.ship.g, lam, s * lam)?;
+            let f = surge_force_amplitude(&l.hull, l.ship.rho(), l.ship.g(), lam, s * lam)?;
             Ok((
-                melnikov_threshold(&l.vessel.surge, f, lam, l.ship.lpp, l.ship.g)?.froude,
+                melnikov_threshold(&l.vessel.surge, f, lam, l.ship.lpp(), l.ship.g())?.froude,
                 s,
             ))
         })
@@ -252,7 +252,10 @@ fn map_svg(
         });
     }
     plot::zone_map(
-        &format!("{}: λ/L = {r}, heading {h}° from dead astern", l.ship.name),
+        &format!(
+            "{}: λ/L = {r}, heading {h}° from dead astern",
+            l.ship.name()
+        ),
         ("nominal Froude number", "wave steepness H/λ"),
         &cells,
         (fgrid.step(), sgrid.step()),
@@ -265,13 +268,13 @@ fn map_svg(
 /// H/λ = 1/20 at 10°, 20° and 30° from dead astern, on a Fn grid of 0.05 and at the service
 /// speed. Nothing when the ship has no [hull] or [propulsion] (the SGISC lines say so).
 pub fn assess_lines(ship: &Ship, ship_path: &std::path::Path) -> Result<Vec<String>> {
-    if ship.hull.is_none() || ship.propulsion_table.is_none() {
+    if ship.hull().is_none() || ship.propulsion_table().is_none() {
         return Ok(Vec::new());
     }
     let hull = crate::commands::hull::load_hull(ship, ship_path)?;
     let vessel = Vessel::new(ship, &hull)?;
     let (r, s) = (1.5, 1.0 / 20.0);
-    let service = ship.service_speed.map(|v| ship.froude(v));
+    let service = ship.service_speed().map(|v| ship.froude(v));
     let mut froudes: Vec<f64> = (0..=10).map(|i| 0.2 + 0.05 * i as f64).collect();
     froudes.extend(service.filter(|f| *f <= 1.5));
     let headings = [10.0, 20.0, 30.0];

@@ -12,7 +12,7 @@ use crate::io::{header, Cell, Table};
 
 /// The `point` column: the point's name, or `-`.
 pub fn point_name(ship: &Ship, point: Option<PointId>) -> String {
-    point.map_or_else(|| "-".to_string(), |i| ship.points[i].name.clone())
+    point.map_or_else(|| "-".to_string(), |i| ship.points()[i].name.clone())
 }
 
 /// The header lines describing a sea state and the integration.
@@ -67,7 +67,7 @@ probability; acceleration measure = mean absolute 0.798 std, frequency = sqrt(m2
 /// The header line describing the roll model and its damping.
 pub fn roll_header(ship: &Ship) -> String {
     let m = ship.roll_model();
-    let r = &ship.roll;
+    let r = &ship.roll();
     format!(
         "roll: decoupled closed form (R1-R9), natural period {:.2} s ({}), viscous damping {} of critical{}{}; \
          lateral_acceleration = (g + (z - KG + T) omega_e^2) roll about the CoG: sway and yaw neglected",

@@ -55,7 +55,7 @@ fn sea_from_wave(m: &Measured, name: &str, beta: f64, nperseg: usize) -> Result<
     )?;
     let k = p.peak_index();
     let we = 2.0 * std::f64::consts::PI * p.frequency[k];
-    let roots = absolute_frequencies(we, m.speed, beta.cos(), m.ship.g);
+    let roots = absolute_frequencies(we, m.speed, beta.cos(), m.ship.g());
     let [w] = roots[..] else {
         bail!(
             "the wave record's peak at {:.3} Hz maps to {} wave frequencies at this speed and heading \
@@ -116,10 +116,9 @@ pub fn run(a: &CompareArgs) -> Result<String> {
         let mu = calibrate_roll_damping(&m.ship, &roll.1.power, m.bins.df, &condition)?;
         extra.push(format!(
             "roll damping calibrated to the record: fraction of critical {mu:.4} (was {})",
-            m.ship.roll.damping_fraction
+            m.ship.roll().damping_fraction
         ));
-        m.ship.roll.damping_fraction = mu;
-        m.ship.roll.damping_given = true;
+        m.ship.set_roll_damping_fraction(mu)?;
     }
     extra.push(crate::commands::common::roll_header(&m.ship));
     let responses: Vec<ResponseId> = m.channels.iter().map(|c| c.1.response).collect();

@@ -55,7 +55,7 @@ pub fn rao_comparison(
         let (mut meas, mut pred) = (Vec::new(), Vec::new());
         for p in h1(x, y, record.fs, &opt)? {
             let we = 2.0 * std::f64::consts::PI * p.frequency;
-            let roots = absolute_frequencies(we, speed, beta.cos(), ship.g);
+            let roots = absolute_frequencies(we, speed, beta.cos(), ship.g());
             let w = match roots[..] {
                 [w] if p.frequency > 0.0 => w,
                 _ => continue,
@@ -130,7 +130,7 @@ pub fn event_comparison(
         ],
     );
     let hours = record.channels[0].values.len() as f64 / record.fs / 3600.0;
-    for (i, p) in ship.point_ids().zip(&ship.points) {
+    for (i, p) in ship.point_ids().zip(ship.points()) {
         let Ok(c) = record.channel(&format!("relative_motion_{}", p.name)) else {
             continue;
         };

@@ -80,7 +80,7 @@ pub fn result_table(t: &mut Table, set: &CriteriaSet, ship: &Ship, results: &[Ch
 /// `searisk criteria`.
 pub fn run(a: &CriteriaArgs) -> Result<String> {
     let ship = inputs::load_ship_with_roll(&a.ship, a.roll.roll_damping_fraction)?;
-    let set = inputs::criteria_set(&a.set, ship.lpp)?;
+    let set = inputs::criteria_set(&a.set, ship.lpp())?;
     let v = inputs::speed(&ship, a.speed_kn)?;
     let beta = inputs::heading(a.heading_deg)?;
     let sea = inputs::sea_state(&a.sea)?;
@@ -89,7 +89,7 @@ pub fn run(a: &CriteriaArgs) -> Result<String> {
     let mut extra = vec![
         format!(
             "ship: {}; speed {} kn (Fn {:.4}); heading {} deg",
-            ship.name,
+            ship.name(),
             a.speed_kn,
             ship.froude(v),
             a.heading_deg

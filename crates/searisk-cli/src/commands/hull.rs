@@ -16,7 +16,7 @@ use crate::plot::{self, Panel, Series};
 /// The hull of a ship file: generated, or read from its offsets file (relative to the ship
 /// file's folder).
 pub fn load_hull(ship: &Ship, ship_path: &Path) -> Result<Hull> {
-    match &ship.hull {
+    match &ship.hull() {
         None => bail!(
             "{}: no [hull] table; add `[hull] generator = \"v\"` (or box, round-bilge, hard-chine) or \
              `offsets_file = \"hull.csv\"` (docs/ship-file.md)",
@@ -29,7 +29,7 @@ pub fn load_hull(ship: &Ship, ship_path: &Path) -> Result<Hull> {
         Some(HullSource::Offsets(f)) => {
             let p = ship_path.parent().unwrap_or(Path::new(".")).join(f);
             let text = crate::io::read_text(&p, "offsets file", crate::io::INPUT_FILE_LIMIT)?;
-            parse_offsets(&text, ship.draught).with_context(|| format!("in offsets file {}", p.display()))
+            parse_offsets(&text, ship.draught()).with_context(|| format!("in offsets file {}", p.display()))
         }
     }
 }
@@ -64,13 +64,13 @@ pub struct HullArgs {
 pub fn run(a: &HullArgs) -> Result<String> {
     let ship = crate::inputs::load_ship(&a.ship)?;
     let hull = load_hull(&ship, &a.ship)?;
-    let h = hull.hydrostatics(ship.rho);
-    let kg = ship.kg;
+    let h = hull.hydrostatics(ship.rho());
+    let kg = ship.kg();
     let mut extra = vec![
         format!(
             "ship: {}; hull from {}",
-            ship.name,
-            match &ship.hull {
+            ship.name(),
+            match &ship.hull() {
                 Some(HullSource::Offsets(f)) => format!("offsets {f}"),
                 Some(HullSource::Generator(g)) => format!("generator {g:?}"),
                 None => "-".into(),
@@ -93,8 +93,12 @@ pub fn run(a: &HullArgs) -> Result<String> {
     row("waterplane_coefficient", h.waterplane_coefficient, "-");
     row("block_coefficient", h.block_coefficient, "-");
     row("breadth_waterline_m", h.breadth, "m");
-    row("ship_file_displacement_t", ship.displacement / 1000.0, "t");
-    row("ship_file_gm_t_m", ship.gm_t, "m");
+    row(
+        "ship_file_displacement_t",
+        ship.displacement() / 1000.0,
+        "t",
+    );
+    row("ship_file_gm_t_m", ship.gm_t(), "m");
     let mut out = t.render(a.format)?;
     if a.gz || a.wave_length_m.is_some() {
         let wave = match (a.wave_length_m, a.wave_height_m, a.crest_x_m) {
@@ -139,7 +143,7 @@ pub fn run(a: &HullArgs) -> Result<String> {
                 });
             }
             let svg = plot::panels(
-                &format!("{}: righting lever (KG {kg} m)", ship.name),
+                &format!("{}: righting lever (KG {kg} m)", ship.name()),
                 &[Panel {
                     title: "GZ".into(),
                     x_label: "heel [deg]".into(),

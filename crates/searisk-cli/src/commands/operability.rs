@@ -125,7 +125,7 @@ impl Study {
             grid: FrequencyGrid::simpson(omega_range.lo, omega_range.hi, DEFAULT_INTERVALS)?,
         };
         // Validate the spectrum parameters once, at a mid-range height.
-        sea.sea_state(2.0, ship.g)?;
+        sea.sea_state(2.0, ship.g())?;
         Ok(Study {
             ship,
             set,
@@ -166,7 +166,7 @@ impl Study {
             PeriodRule::Steepness(s) => format!("fixed steepness Hs/lambda_p = {s}"),
         };
         vec![
-            format!("ship: {}", self.ship.name),
+            format!("ship: {}", self.ship.name()),
             format!("criteria set: {} ({})", self.set.name, self.set.source),
             format!(
                 "sea: DNV JONSWAP gamma {}, {period}; {}",
@@ -223,7 +223,7 @@ impl Study {
         let mut out = vec![(
             "operability_polar.svg".to_string(),
             plot::polar(
-                &format!("{}: limiting Hs, {}", self.ship.name, self.set.name),
+                &format!("{}: limiting Hs, {}", self.ship.name(), self.set.name),
                 "m",
                 &series(&|i, j| g.limits[i][j].hs),
             )?,
@@ -232,7 +232,7 @@ impl Study {
             out.push((
                 format!("operability_{}.svg", slug(&crit.name)),
                 plot::polar(
-                    &format!("{}: limiting Hs for {} alone", self.ship.name, crit.name),
+                    &format!("{}: limiting Hs for {} alone", self.ship.name(), crit.name),
                     "m",
                     &series(&|i, j| g.per_criterion[c][i][j]),
                 )?,
@@ -258,7 +258,7 @@ fn slug(s: &str) -> String {
 /// `searisk operability`.
 pub fn run(a: &OperabilityArgs) -> Result<String> {
     let ship = inputs::load_ship_or_builtin(a.ship.as_deref(), a.roll.roll_damping_fraction)?;
-    let set = inputs::criteria_set(&a.set, ship.lpp)?;
+    let set = inputs::criteria_set(&a.set, ship.lpp())?;
     let rule = match (a.tp, a.steepness) {
         (_, Some(s)) => PeriodRule::Steepness(require_in(
             "--steepness",

@@ -35,7 +35,7 @@ pub fn run(a: &RaoArgs) -> Result<String> {
     let model = ResponseModel::new(&ship);
     let omegas = a.omega.values();
     let extra = [
-        format!("ship: {}; speed {} kn (Fn {:.4}); heading {} deg", ship.name, c.speed_kn, ship.froude(v), c.heading_deg),
+        format!("ship: {}; speed {} kn (Fn {:.4}); heading {} deg", ship.name(), c.speed_kn, ship.froude(v), c.heading_deg),
         "vbm: amplitude of eq. 3.1 with quasi-static phase (0 = hogging in phase with the wave at amidships)".to_string(),
         "omega_e_rad_s is signed (negative: following seas faster than the waves); phases refer to |omega_e|".to_string(),
         roll_header(&ship),

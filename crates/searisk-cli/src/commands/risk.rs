@@ -88,8 +88,12 @@ pub fn evaluate_with(
     profile: &Profile,
     weights: Option<&LocalWaveWeights>,
 ) -> Result<(LongTerm, RiskReport, f64)> {
-    let set = crate::inputs::criteria_set(&profile.criteria, ship.lpp)?;
-    let hull = match (&ship.hull, &ship.propulsion_table, profile.loss_of_control) {
+    let set = crate::inputs::criteria_set(&profile.criteria, ship.lpp())?;
+    let hull = match (
+        &ship.hull(),
+        &ship.propulsion_table(),
+        profile.loss_of_control,
+    ) {
         (_, _, LossOfControl::Off) | (None, ..) | (_, None, _) => None,
         _ => Some(crate::commands::hull::load_hull(
             ship,
@@ -106,9 +110,9 @@ pub fn evaluate_with(
     };
     let vbm_limit = profile.vbm_limit.unwrap_or_else(|| {
         let (hog, sag) = iacs_wave_moment(
-            ship.lpp,
-            ship.breadth_moulded.unwrap_or(ship.breadth),
-            ship.block_coefficient,
+            ship.lpp(),
+            ship.breadth_moulded().unwrap_or(ship.breadth()),
+            ship.block_coefficient(),
         );
         hog.abs().min(sag.abs())
     });
@@ -135,7 +139,7 @@ pub fn evaluate_with(
 /// seconds more: `searisk risk --profile profiles/irish-sea.toml`). A ship without
 /// `service_speed_kn` gets one line saying why there is no risk summary.
 pub fn assess_lines(ship: &Ship, ship_path: Option<&Path>) -> Result<Vec<String>> {
-    let Some(service) = ship.service_speed else {
+    let Some(service) = ship.service_speed() else {
         return Ok(vec![
             "risk: skipped, the ship file has no service_speed_kn (the example profile is run at \
              the ship's own service speed; or run searisk risk with a profile of the ship's own)"
@@ -222,7 +226,7 @@ pub fn run(a: &RiskArgs) -> Result<String> {
     let (lt, report, vbm_limit) = evaluate(&ship, a.ship.as_deref(), &profile)?;
     if a.format == Format::Json {
         let j = RiskJson {
-            ship: &ship.name,
+            ship: ship.name(),
             profile: &profile.name,
             hours_per_year: lt.hours_per_year,
             events: &report.rows,
@@ -241,7 +245,7 @@ pub fn run(a: &RiskArgs) -> Result<String> {
         return Ok(format!("{}\n", serde_json::to_string_pretty(&j)?));
     }
     let extra = [
-        format!("ship: {}; profile: {} ({} h/year)", ship.name, profile.name, lt.hours_per_year),
+        format!("ship: {}; profile: {} ({} h/year)", ship.name(), profile.name, lt.hours_per_year),
         "per_hour: expected events per operating hour (criteria: probability of an hour above the limit); per_year over the profile".into(),
         "risk matrix: IMO FSA (MSC-MEPC.2/Circ.12) FI = log10(F/year) + 6, SI = log10(equivalent fatalities) + 3, RI = FI + SI; bands assumed (<= 5 broadly acceptable, 6-8 ALARP, >= 9 intolerable)".into(),
     ];
@@ -363,7 +367,8 @@ fn files(
     let mut vbm = Table::new(
         header(&[format!(
             "long-term VBM of {} on {}: probability of exceedance per cycle",
-            ship.name, profile.name
+            ship.name(),
+            profile.name
         )]),
         &["vbm_n_m", "exceedance_per_cycle"],
     );
@@ -380,12 +385,12 @@ fn files(
         })
         .collect();
     let svg = crate::plot::risk_matrix(
-        &format!("{}: risk matrix on {}", ship.name, profile.name),
+        &format!("{}: risk matrix on {}", ship.name(), profile.name),
         &points,
     )?;
     let curve: Vec<(f64, f64)> = lt.vbm_curve.iter().map(|(m, q)| (m / 1e6, *q)).collect();
     let vbm_svg = crate::plot::exceedance(
-        &format!("{}: long-term VBM on {}", ship.name, profile.name),
+        &format!("{}: long-term VBM on {}", ship.name(), profile.name),
         "VBM amplitude [MN·m]",
         &curve,
         Some((lt.vbm_design / 1e6, 1e-8)),

@@ -56,12 +56,12 @@ pub fn run(c: &SgiscCommand) -> Result<String> {
 
 fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
     let ship = crate::inputs::load_ship(&a.ship)?;
-    let v = match (a.speed_kn, ship.service_speed) {
+    let v = match (a.speed_kn, ship.service_speed()) {
         (Some(kn), _) => crate::inputs::speed(&ship, kn)?,
         (None, Some(v)) => v,
         (None, None) => bail!("give --speed-kn or service_speed_kn in the ship file"),
     };
-    let l = ship.lpp;
+    let l = ship.lpp();
     let froude = ship.froude(v);
     let vulnerable = level1_vulnerable(l, froude);
     // Level 2 needs the hull, the surge model and a scatter table (the IACS North Atlantic
@@ -73,7 +73,7 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
     let scatter_name = scatter_label(&sea);
     let mut reason = None;
     let mut result = None;
-    match (&ship.hull, &ship.surge_model()?) {
+    match (&ship.hull(), &ship.surge_model()?) {
         (None, _) => reason = Some("no [hull] table in the ship file".to_string()),
         (_, None) => reason = Some("no [propulsion] table in the ship file".to_string()),
         (Some(_), Some(model)) => {
@@ -81,8 +81,9 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
             let stations = hull.station_data();
             let critical = |r: f64, s: f64| -> searisk::Result<f64> {
                 let lambda = r * l;
-                let f = surge_force_on_stations(&stations, ship.rho, ship.g, lambda, s * lambda)?;
-                Ok(melnikov_threshold(model, f, lambda, l, ship.g)?.froude)
+                let f =
+                    surge_force_on_stations(&stations, ship.rho(), ship.g(), lambda, s * lambda)?;
+                Ok(melnikov_threshold(model, f, lambda, l, ship.g())?.froude)
             };
             let fn_cr = critical_grid(critical)?;
             if let Some(dir) = &a.out {
@@ -98,11 +99,11 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
                     .with_context(|| format!("creating {}", dir.display()))?;
                 write_atomic(&dir.join("fn_cr.csv"), t.csv()?.as_bytes())?;
             }
-            result = Some(level2_on_grid(froude, l, ship.g, &sea, fn_cr)?);
+            result = Some(level2_on_grid(froude, l, ship.g(), &sea, fn_cr)?);
         }
     }
     let json = SurfRidingJson {
-        ship: &ship.name,
+        ship: ship.name(),
         speed_kn: searisk::units::ms_to_knots(v),
         level1: Level1Json {
             vulnerable,
@@ -127,7 +128,7 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
     }
     let mut t = Table::new(
         header(&[
-            format!("ship: {}; IMO SGISC surf-riding/broaching", ship.name),
+            format!("ship: {}; IMO SGISC surf-riding/broaching", ship.name()),
             format!("Level 2 scatter: {scatter_name}"),
         ]),
         &["level", "quantity", "value", "verdict"],
@@ -214,7 +215,7 @@ fn scatter_label(sea: &Scatter) -> String {
 pub fn assess_lines(ship: &searisk::Ship, ship_path: &std::path::Path) -> Result<Vec<String>> {
     let mut lines =
         vec!["surf-riding/broaching (IMO SGISC, docs/dynamic-stability.md):".to_string()];
-    let Some(v) = ship.service_speed else {
+    let Some(v) = ship.service_speed() else {
         lines.push("  no service_speed_kn in the ship file".into());
         return Ok(lines);
     };
@@ -222,22 +223,22 @@ pub fn assess_lines(ship: &searisk::Ship, ship_path: &std::path::Path) -> Result
     lines.push(format!(
         "  Level 1 at {:.1} kn: Fn {froude:.3} -> {}",
         searisk::units::ms_to_knots(v),
-        if level1_vulnerable(ship.lpp, froude) {
+        if level1_vulnerable(ship.lpp(), froude) {
             "vulnerable (Fn > 0.3, L <= 200 m)"
         } else {
             "not vulnerable"
         }
     ));
-    let (Some(model), Some(_)) = (&ship.surge_model()?, &ship.hull) else {
+    let (Some(model), Some(_)) = (&ship.surge_model()?, &ship.hull()) else {
         lines.push("  Level 2 needs [hull] and [propulsion] in the ship file".into());
         return Ok(lines);
     };
     let hull = crate::commands::hull::load_hull(ship, ship_path)?;
     let mut parts = Vec::new();
     for r in [1.0, 1.5, 2.0, 3.0] {
-        let lambda = r * ship.lpp;
-        let f = surge_force_amplitude(&hull, ship.rho, ship.g, lambda, lambda / 20.0)?;
-        let c = melnikov_threshold(model, f, lambda, ship.lpp, ship.g)?;
+        let lambda = r * ship.lpp();
+        let f = surge_force_amplitude(&hull, ship.rho(), ship.g(), lambda, lambda / 20.0)?;
+        let c = melnikov_threshold(model, f, lambda, ship.lpp(), ship.g())?;
         parts.push(format!(
             "lambda/L {r}: {:.1} kn (Fn {:.3})",
             searisk::units::ms_to_knots(c.speed),

@@ -26,27 +26,27 @@ pub fn run(a: &ShipArgs) -> Result<String> {
     s.check_dynamic_stability_tables()
         .with_context(|| format!("in ship file {}", a.file.display()))?;
     let mut t = Table::new(
-        header(&[format!("ship: {} (file {})", s.name, a.file.display())]),
+        header(&[format!("ship: {} (file {})", s.name(), a.file.display())]),
         &["item", "value", "unit", "note"],
     );
     let mut row = |item: &str, v: f64, unit: &str, note: &str| {
         t.rows
             .push(vec![item.into(), v.into(), unit.into(), note.into()])
     };
-    row("lpp", s.lpp, "m", "length between perpendiculars");
-    row("breadth_waterline", s.breadth, "m", "B0");
-    row("draught", s.draught, "m", "T");
-    row("displacement", s.displacement / 1000.0, "t", "Delta");
+    row("lpp", s.lpp(), "m", "length between perpendiculars");
+    row("breadth_waterline", s.breadth(), "m", "B0");
+    row("draught", s.draught(), "m", "T");
+    row("displacement", s.displacement() / 1000.0, "t", "Delta");
     row("volume", s.volume(), "m3", "nabla = Delta/rho");
     row(
         "block_coefficient",
-        s.block_coefficient,
+        s.block_coefficient(),
         "-",
         "C_B = nabla/(L B0 T)",
     );
     row(
         "waterplane_coefficient",
-        s.waterplane_coefficient,
+        s.waterplane_coefficient(),
         "-",
         "C_wp",
     );
@@ -58,30 +58,35 @@ pub fn run(a: &ShipArgs) -> Result<String> {
     );
     row(
         "box_breadth",
-        s.block_coefficient * s.breadth,
+        s.block_coefficient() * s.breadth(),
         "m",
         "B = C_B B0 in heave and pitch (JMO 2004)",
     );
-    row("kg", s.kg, "m", "KG");
-    row("gm_t", s.gm_t, "m", "GM_T");
+    row("kg", s.kg(), "m", "KG");
+    row("gm_t", s.gm_t(), "m", "GM_T");
     row(
         "radius_gyration_pitch",
-        s.radius_gyration_pitch,
+        s.radius_gyration_pitch(),
         "m",
         "k_yy",
     );
-    row("radius_gyration_roll", s.radius_gyration_roll, "m", "k_xx");
-    row("water_density", s.rho, "kg/m3", "rho");
+    row(
+        "radius_gyration_roll",
+        s.radius_gyration_roll(),
+        "m",
+        "k_xx",
+    );
+    row("water_density", s.rho(), "kg/m3", "rho");
     row(
         "heave_pitch_natural_frequency",
-        (s.g / (2.0 * s.draught)).sqrt(),
+        (s.g() / (2.0 * s.draught())).sqrt(),
         "rad/s",
         "sqrt(g/2T), eq. 1.13",
     );
     let roll = s.roll_model();
     row(
         "roll_breadth_draught_ratio",
-        s.waterplane_coefficient * s.breadth / s.draught,
+        s.waterplane_coefficient() * s.breadth() / s.draught(),
         "-",
         "C_wp B0/T; the b44 fit holds for 3-6 (R7)",
     );
@@ -89,7 +94,7 @@ pub fn run(a: &ShipArgs) -> Result<String> {
         "roll_natural_period",
         roll.natural_period(),
         "s",
-        if s.roll.natural_period.is_some() {
+        if s.roll().natural_period.is_some() {
             "given in [roll]"
         } else {
             "2 pi sqrt((I4 + A44)/C44), A44 = 0.014 rho L (C_wp B0)^4 (R4)"
@@ -97,9 +102,9 @@ pub fn run(a: &ShipArgs) -> Result<String> {
     );
     row(
         "roll_damping_fraction",
-        s.roll.damping_fraction,
+        s.roll().damping_fraction,
         "-",
-        if s.roll.damping_given {
+        if s.roll().damping_given {
             "viscous share of critical, given"
         } else {
             "viscous share of critical, default (R9)"
@@ -113,13 +118,13 @@ pub fn run(a: &ShipArgs) -> Result<String> {
     );
     row(
         "slamming_threshold_velocity",
-        slamming_threshold_velocity(s.lpp, s.g),
+        slamming_threshold_velocity(s.lpp(), s.g()),
         "m/s",
         "V_cr = 0.093 sqrt(gL)",
     );
     for (name, v) in [
-        ("service_speed", s.service_speed),
-        ("max_speed", s.max_speed),
+        ("service_speed", s.service_speed()),
+        ("max_speed", s.max_speed()),
     ] {
         if let Some(v) = v {
             row(
@@ -130,7 +135,7 @@ pub fn run(a: &ShipArgs) -> Result<String> {
             );
         }
     }
-    for p in &s.points {
+    for p in s.points() {
         let mut note = format!("x {} y {} z {} m", p.x, p.y, p.z);
         if let Some(f) = p.freeboard {
             note += &format!(", freeboard {f} m");

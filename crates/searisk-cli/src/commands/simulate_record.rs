@@ -89,7 +89,7 @@ pub fn run(a: &SimulateArgs) -> Result<String> {
     responses.extend(
         ship.point_ids()
             .filter(|&i| {
-                ship.points[i].freeboard.is_some() || ship.points[i].local_draught.is_some()
+                ship.points()[i].freeboard.is_some() || ship.points()[i].local_draught.is_some()
             })
             .map(|i| ResponseId {
                 quantity: Quantity::RelativeMotion,
@@ -117,7 +117,7 @@ pub fn run(a: &SimulateArgs) -> Result<String> {
     let mut text = format!(
         "# searisk {} synthetic record: {}; {} kn, heading {} deg; {}; seed {}\n",
         env!("CARGO_PKG_VERSION"),
-        crate::io::table::escape_control(&ship.name),
+        crate::io::table::escape_control(ship.name()),
         a.speed_kn,
         a.heading_deg,
         sea.spectrum().describe(),

@@ -120,8 +120,8 @@ pub fn run_parametric(a: &ParametricArgs, base_toml: &str) -> Result<String> {
         for (i, kn) in SPEEDS_KN.iter().enumerate() {
             for (j, h) in HEADINGS_DEG.iter().enumerate() {
                 let mut row: Vec<Cell> = vec![
-                    v.ship.breadth.into(),
-                    v.ship.draught.into(),
+                    v.ship.breadth().into(),
+                    v.ship.draught().into(),
                     (*kn).into(),
                     (*h).into(),
                 ];
@@ -149,8 +149,8 @@ pub fn run_parametric(a: &ParametricArgs, base_toml: &str) -> Result<String> {
                 let amp = rao_amplitudes(&v.ship, &omegas, knots_to_ms(kn), h.to_radians())?;
                 for (w, a) in omegas.iter().zip(amp) {
                     let mut row: Vec<Cell> = vec![
-                        v.ship.breadth.into(),
-                        v.ship.draught.into(),
+                        v.ship.breadth().into(),
+                        v.ship.draught().into(),
                         kn.into(),
                         h.into(),
                         (*w).into(),

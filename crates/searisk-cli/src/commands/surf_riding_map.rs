@@ -46,8 +46,8 @@ pub fn run(a: &SurfMapArgs) -> Result<String> {
     };
     let r = searisk::error::require_in("--lambda-over-l", a.lambda_over_l, 0.2, 10.0, false, "")?;
     let hull = crate::commands::hull::load_hull(&ship, &a.ship)?;
-    let l = ship.lpp;
-    let force = |lam: f64, h: f64| surge_force_amplitude(&hull, ship.rho, ship.g, lam, h);
+    let l = ship.lpp();
+    let force = |lam: f64, h: f64| surge_force_amplitude(&hull, ship.rho(), ship.g(), lam, h);
     let (ss, fs) = (a.steepness.values(), a.fn_range.values());
     if ss.iter().any(|s| *s <= 0.0 || *s > 0.2) || fs.iter().any(|f| *f <= 0.0 || *f > 1.0) {
         bail!("--steepness must lie in (0, 0.2] and --fn-range in (0, 1]");
@@ -66,7 +66,7 @@ pub fn run(a: &SurfMapArgs) -> Result<String> {
     let results = surf_riding_map_each(
         &model,
         l,
-        ship.g,
+        ship.g(),
         &cases,
         &RunTiming::default(),
         &force,
@@ -75,7 +75,7 @@ pub fn run(a: &SurfMapArgs) -> Result<String> {
     bar.finish_and_clear();
     let zones: Vec<Option<Zone>> = results.iter().map(|z| z.as_ref().ok().copied()).collect();
     let extra = [
-        format!("ship: {}; surf-riding by simulation of the ramped surge equation, heading 0 (waves from dead astern)", ship.name),
+        format!("ship: {}; surf-riding by simulation of the ramped surge equation, heading 0 (waves from dead astern)", ship.name()),
         "zone: none or surf-riding (surge only; broaching and capsize: searisk broach-map)".into(),
         "columns as broach-map: hs_over_lambda = H/lambda, fn = nominal calm-water Froude number".into(),
     ];
@@ -104,13 +104,13 @@ pub fn run(a: &SurfMapArgs) -> Result<String> {
         .map(|&s| {
             let lam = r * l;
             Ok((
-                melnikov_threshold(&model, force(lam, s * lam)?, lam, l, ship.g)?.froude,
+                melnikov_threshold(&model, force(lam, s * lam)?, lam, l, ship.g())?.froude,
                 s,
             ))
         })
         .collect::<Result<_>>()?;
     let svg = plot::zone_map(
-        &format!("{}: surf-riding in following seas, λ/L = {r}", ship.name),
+        &format!("{}: surf-riding in following seas, λ/L = {r}", ship.name()),
         ("nominal Froude number", "wave steepness H/λ"),
         &cells,
         (a.fn_range.step(), a.steepness.step()),

@@ -63,7 +63,7 @@ pub fn run(a: &SweepArgs) -> Result<String> {
         })
         .collect::<Result<Vec<_>>>()?;
     // Local-wave weights per profile and ship length, shared by the variants.
-    let mut lengths: Vec<f64> = vs.iter().map(|v| v.ship.lpp).collect();
+    let mut lengths: Vec<f64> = vs.iter().map(|v| v.ship.lpp()).collect();
     lengths.sort_by(f64::total_cmp);
     lengths.dedup();
     let weights: Vec<Vec<searisk::broaching::sgisc::LocalWaveWeights>> = profiles
@@ -71,7 +71,7 @@ pub fn run(a: &SweepArgs) -> Result<String> {
         .map(|p| {
             lengths
                 .iter()
-                .map(|l| crate::commands::risk::profile_weights(p, *l, vs[0].ship.g))
+                .map(|l| crate::commands::risk::profile_weights(p, *l, vs[0].ship.g()))
                 .collect()
         })
         .collect();
@@ -81,7 +81,10 @@ pub fn run(a: &SweepArgs) -> Result<String> {
         .map(|(p, ws)| {
             let lengths = &lengths;
             Box::new(move |ship: &Ship| {
-                let w = lengths.iter().position(|l| *l == ship.lpp).map(|i| &ws[i]);
+                let w = lengths
+                    .iter()
+                    .position(|l| *l == ship.lpp())
+                    .map(|i| &ws[i]);
                 let (_, report, _) = crate::commands::risk::evaluate_with(ship, None, p, w)
                     .map_err(|e| searisk::Error::Inconsistent(format!("{e:#}")))?;
                 Ok((

@@ -44,7 +44,7 @@ pub fn response_for_channel(ship: &Ship, name: &str) -> Option<ResponseId> {
 pub fn channel_name(ship: &Ship, r: &ResponseId) -> String {
     match r.point {
         None => r.quantity.name().to_string(),
-        Some(i) => format!("{}_{}", r.quantity.name(), ship.points[i].name),
+        Some(i) => format!("{}_{}", r.quantity.name(), ship.points()[i].name),
     }
 }
 
@@ -143,7 +143,7 @@ pub(crate) fn measure(t: &TrialArgs) -> Result<Measured> {
             "{}: no channel is named after a response (heave, pitch, roll, vertical_acceleration_<POINT> with a \
              point of the ship: {})",
             t.record.display(),
-            ship.points.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", ")
+            ship.points().iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", ")
         );
     }
     let grid = FrequencyGrid::simpson(t.omega_range.lo, t.omega_range.hi, DEFAULT_INTERVALS)?;
