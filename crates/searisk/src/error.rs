@@ -25,9 +25,15 @@ pub enum Error {
     /// Two inputs contradict each other.
     #[error("inconsistent input: {0}")]
     Inconsistent(String),
-    /// A ship file (or other TOML input) could not be parsed; the message has line and column.
-    #[error("{0}")]
-    Parse(String),
+    /// An input file (TOML, CSV) could not be parsed: the message has the line and column, and
+    /// for TOML the byte range of the offending text in `span`.
+    #[error("{message}")]
+    Parse {
+        /// What is wrong, and where.
+        message: String,
+        /// Byte range in the input text, where the parser gives one.
+        span: Option<std::ops::Range<usize>>,
+    },
     /// A non-numeric input has a value outside its allowed set (a name, a unit, a key).
     #[error("{field} = `{value}` is not allowed: {allowed}")]
     Invalid {
@@ -72,13 +78,29 @@ impl Error {
     /// The kind of the error.
     pub fn kind(&self) -> ErrorKind {
         match self {
-            Error::Parse(_) => ErrorKind::Parse,
+            Error::Parse { .. } => ErrorKind::Parse,
             Error::Numerical(_) => ErrorKind::Numerical,
             Error::OutOfRange { .. }
             | Error::Missing { .. }
             | Error::Inconsistent(_)
             | Error::Invalid { .. }
             | Error::UnknownPoint { .. } => ErrorKind::Input,
+        }
+    }
+
+    /// An [`Error::Parse`] without a span.
+    pub fn parse(message: impl Into<String>) -> Self {
+        Error::Parse {
+            message: message.into(),
+            span: None,
+        }
+    }
+
+    /// An [`Error::Parse`] from a TOML error, with its message (line, column, the key) and span.
+    pub fn from_toml(e: &toml::de::Error) -> Self {
+        Error::Parse {
+            message: e.to_string(),
+            span: e.span(),
         }
     }
 
@@ -146,5 +168,28 @@ mod tests {
         assert!(require_in("x", 1.0, 0.3, 1.0, true, "").is_ok());
         assert!(require_in("x", 0.3, 0.3, 1.0, true, "").is_err());
         assert!(require_in("x", 0.3, 0.3, 1.0, false, "").is_ok());
+    }
+
+    #[test]
+    fn errors_have_kinds_and_toml_errors_their_span() {
+        let text = "[ship]\nname = \"x\"\nlpp_m = \"long\"\n";
+        let e = crate::Ship::from_toml(text).unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::Parse);
+        let Error::Parse {
+            span: Some(span),
+            message,
+        } = &e
+        else {
+            panic!("a parse error with a span: {e:?}");
+        };
+        assert!(text[span.clone()].contains("long"), "{span:?} in {message}");
+        assert_eq!(
+            Error::out_of_range("x", f64::NAN, "[0, 1]").kind(),
+            ErrorKind::Input
+        );
+        assert_eq!(
+            Error::Numerical("diverged".into()).kind(),
+            ErrorKind::Numerical
+        );
     }
 }

@@ -150,7 +150,7 @@ impl Ship {
     /// Parses and validates a ship file given as TOML text. Errors carry the line and column
     /// (syntax, unknown or missing keys) or the field, value and allowed range.
     pub fn from_toml(text: &str) -> Result<Ship> {
-        let file: ShipFile = toml::from_str(text).map_err(|e| Error::Parse(e.to_string()))?;
+        let file: ShipFile = toml::from_str(text).map_err(|e| Error::from_toml(&e))?;
         Ship::from_spec(&file)
     }
 

@@ -49,12 +49,12 @@ pub fn load_profile(text: &str, dir: &Path) -> Result<Profile> {
         let path = dir.join(name);
         if name == "builtin:irish-sea" || (name == "irish-sea-scatter.csv" && !path.exists()) {
             return crate::io::scatter::parse_scatter(IRISH_SEA_SCATTER, "builtin:irish-sea")
-                .map_err(|e| searisk::Error::Parse(format!("{e:#}")));
+                .map_err(|e| searisk::Error::parse(format!("{e:#}")));
         }
         if let Some(b) = name.strip_prefix("builtin:") {
             return searisk::waves::scatter::builtin(b).cloned();
         }
-        crate::io::scatter::read_scatter(&path).map_err(|e| searisk::Error::Parse(format!("{e:#}")))
+        crate::io::scatter::read_scatter(&path).map_err(|e| searisk::Error::parse(format!("{e:#}")))
     })?)
 }
 

@@ -220,7 +220,7 @@ pub const BUILTIN_SETS: [&str; 9] = [
 impl CriteriaSet {
     /// Parses and validates a user set (TOML text). Errors name the criterion and the key.
     pub fn from_toml(text: &str) -> Result<Self> {
-        let f: SetFile = toml::from_str(text).map_err(|e| Error::Parse(e.to_string()))?;
+        let f: SetFile = toml::from_str(text).map_err(|e| Error::from_toml(&e))?;
         if f.criteria.is_empty() {
             return Err(Error::Missing {
                 field: "criterion".into(),
@@ -404,7 +404,7 @@ fn criterion_from_spec(i: usize, c: &CriterionSpec) -> Result<Criterion> {
         },
         name => {
             let q = Quantity::from_name(name).ok_or_else(|| {
-                Error::Parse(format!(
+                Error::parse(format!(
                     "{}: unknown quantity `{name}`; use a response name (roll, vertical_acceleration, …) or \
                      slamming, green_water, msi, msi_ohanlon, msi_iso, mii_lateral, mii_longitudinal",
                     f("quantity")
@@ -414,7 +414,7 @@ fn criterion_from_spec(i: usize, c: &CriterionSpec) -> Result<Criterion> {
                 "rms" => Measure::Rms(q),
                 "significant" => Measure::Significant(q),
                 s => {
-                    return Err(Error::Parse(format!(
+                    return Err(Error::parse(format!(
                         "{}: unknown statistic `{s}`; use rms or significant",
                         f("statistic")
                     )))
@@ -444,7 +444,7 @@ fn criterion_from_spec(i: usize, c: &CriterionSpec) -> Result<Criterion> {
     };
     let unit_name = c.unit.as_deref().unwrap_or(default_unit);
     let unit = DisplayUnit::from_name(unit_name).ok_or_else(|| {
-        Error::Parse(format!(
+        Error::parse(format!(
             "{}: unknown unit `{unit_name}`; use g, m/s2, deg, rad, deg/s, rad/s, deg/s2, rad/s2, m, \
              m/s, N.m, 1, percent or per_minute",
             f("unit")

@@ -43,7 +43,7 @@ impl SectionFamily {
             "hard-chine" => SectionFamily::HardChine,
             "v" => SectionFamily::V,
             _ => {
-                return Err(Error::Parse(format!(
+                return Err(Error::parse(format!(
                     "hull.generator = `{s}`: use box, round-bilge, hard-chine or v"
                 )))
             }

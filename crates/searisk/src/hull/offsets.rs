@@ -17,7 +17,7 @@ pub fn parse_offsets(text: &str, draught: f64) -> Result<Hull> {
         }
         if !header {
             if l.replace(' ', "") != "x_m,z_m,y_m" {
-                return Err(Error::Parse(format!(
+                return Err(Error::parse(format!(
                     "offsets line {}: the header must be `x_m,z_m,y_m`, found `{l}`",
                     i + 1
                 )));
@@ -29,17 +29,17 @@ pub fn parse_offsets(text: &str, draught: f64) -> Result<Hull> {
         let num = |k: usize, name: &str| -> Result<f64> {
             let v: f64 = f
                 .get(k)
-                .ok_or_else(|| Error::Parse(format!("offsets line {}: missing {name}", i + 1)))?
+                .ok_or_else(|| Error::parse(format!("offsets line {}: missing {name}", i + 1)))?
                 .parse()
                 .map_err(|_| {
-                    Error::Parse(format!(
+                    Error::parse(format!(
                         "offsets line {}: {name} `{}` is not a number",
                         i + 1,
                         f[k]
                     ))
                 })?;
             if !v.is_finite() {
-                return Err(Error::Parse(format!(
+                return Err(Error::parse(format!(
                     "offsets line {}: {name} is {v}",
                     i + 1
                 )));
@@ -48,7 +48,7 @@ pub fn parse_offsets(text: &str, draught: f64) -> Result<Hull> {
         };
         let (x, z, y) = (num(0, "x_m")?, num(1, "z_m")?, num(2, "y_m")?);
         if y < 0.0 {
-            return Err(Error::Parse(format!(
+            return Err(Error::parse(format!(
                 "offsets line {}: half-breadth y_m = {y} must be ≥ 0 (sections are symmetric)",
                 i + 1
             )));
@@ -65,7 +65,7 @@ pub fn parse_offsets(text: &str, draught: f64) -> Result<Hull> {
         }
         let half: Vec<(f64, f64)> = rows[start..end].iter().map(|r| (r.2, r.1)).collect();
         if half.len() < 2 || half.windows(2).any(|w| w[1].1 < w[0].1) {
-            return Err(Error::Parse(format!(
+            return Err(Error::parse(format!(
                 "offsets station x = {x} m: give at least 2 points in increasing z_m"
             )));
         }

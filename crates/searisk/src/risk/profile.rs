@@ -281,7 +281,7 @@ impl Profile {
     /// relative to the profile, or `builtin:NAME`, see [`crate::waves::scatter::builtin`]) to its
     /// validated diagram.
     pub fn from_toml(text: &str, mut scatter: impl FnMut(&str) -> Result<Scatter>) -> Result<Self> {
-        let f: ProfileFile = toml::from_str(text).map_err(|e| Error::Parse(e.to_string()))?;
+        let f: ProfileFile = toml::from_str(text).map_err(|e| Error::from_toml(&e))?;
         let p = &f.profile;
         let policy = match p.policy.as_str() {
             "keep-speed" => Policy::KeepSpeed,

@@ -38,7 +38,7 @@ impl Window {
             "boxcar" => Ok(Window::Boxcar),
             "hann" => Ok(Window::Hann),
             "flattop" => Ok(Window::Flattop),
-            _ => Err(Error::Parse(format!(
+            _ => Err(Error::parse(format!(
                 "unknown window `{s}`: use flattop, hann or boxcar"
             ))),
         }

@@ -36,7 +36,7 @@ pub const KEYS: [&str; 7] = [
 
 /// Parses the base ship file.
 pub fn base_file(text: &str) -> Result<ShipFile> {
-    toml::from_str(text).map_err(|e| Error::Parse(e.to_string()))
+    toml::from_str(text).map_err(|e| Error::from_toml(&e))
 }
 
 /// Sets one key of the variant (see the module notes for what follows it).

@@ -77,7 +77,7 @@ pub struct StudyFile {
 impl StudyFile {
     /// Parses and checks a study file (keys, non-empty lists, speeds and headings in range).
     pub fn from_toml(text: &str) -> Result<Self> {
-        let f: StudyFile = toml::from_str(text).map_err(|e| Error::Parse(e.to_string()))?;
+        let f: StudyFile = toml::from_str(text).map_err(|e| Error::from_toml(&e))?;
         if f.grid.is_empty() {
             return Err(Error::Missing {
                 field: "[grid]".into(),

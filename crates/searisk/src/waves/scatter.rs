@@ -259,7 +259,7 @@ pub fn builtin_description(name: &str) -> Option<&'static str> {
 fn parse_matrix(text: &str, source: &str) -> Result<Vec<RawCell>> {
     let num = |s: &str, what: &str, line: usize| -> Result<f64> {
         s.trim().parse::<f64>().map_err(|_| {
-            Error::Parse(format!(
+            Error::parse(format!(
                 "{source}: line {line}: {what} `{}` is not a number",
                 s.trim()
             ))
@@ -271,10 +271,10 @@ fn parse_matrix(text: &str, source: &str) -> Result<Vec<RawCell>> {
         .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
     let (n, head) = lines
         .next()
-        .ok_or_else(|| Error::Parse(format!("{source}: no column row hs_m,<tz_s>,…")))?;
+        .ok_or_else(|| Error::parse(format!("{source}: no column row hs_m,<tz_s>,…")))?;
     let mut cols = head.split(',');
     if cols.next().map(str::trim) != Some("hs_m") {
-        return Err(Error::Parse(format!(
+        return Err(Error::parse(format!(
             "{source}: line {}: the first column must be hs_m",
             n + 1
         )));
@@ -290,7 +290,7 @@ fn parse_matrix(text: &str, source: &str) -> Result<Vec<RawCell>> {
             .map(|c| num(c, "probability", n + 1))
             .collect::<Result<_>>()?;
         if w.len() != tzs.len() {
-            return Err(Error::Parse(format!(
+            return Err(Error::parse(format!(
                 "{source}: line {}: {} values for {} tz_s columns",
                 n + 1,
                 w.len(),
