@@ -277,7 +277,11 @@ mod tests {
             9.99e14,
         ] {
             let s = round_trip_num(v);
-            assert_eq!(s.parse::<f64>().unwrap().to_bits(), v.to_bits(), "{v} as {s}");
+            assert_eq!(
+                s.parse::<f64>().unwrap().to_bits(),
+                v.to_bits(),
+                "{v} as {s}"
+            );
             assert!(s.len() <= 24, "{s}");
         }
         let mut t = Table::new(vec![], &["x"]);
