@@ -46,6 +46,7 @@ use super::steering::{Actuator, Steering};
 use super::surf_riding::SurgeModel;
 use super::wave_forces::{RegularWaveForces, WaveForceModel};
 use crate::error::{require_in, require_positive, Error, Result};
+use crate::hull::stability::Stations;
 use crate::hull::Hull;
 use crate::ship::Ship;
 
@@ -83,6 +84,11 @@ impl ModelKind {
 const GZ_HEEL_STEP_DEG: f64 = 3.0;
 const GZ_PHASES: usize = 24;
 
+/// Heel steps of the GZ tables from 0 to 90°.
+fn gz_heel_steps() -> usize {
+    (90.0 / GZ_HEEL_STEP_DEG).round() as usize
+}
+
 /// A ship ready for the broaching models.
 #[derive(Debug, Clone)]
 pub struct Vessel {
@@ -110,6 +116,8 @@ pub struct Vessel {
     inverse: Matrix3<f64>,
     inverse_roll_yaw: Matrix2<f64>,
     waves: WaveForceModel,
+    /// The calm-water GZ table (the same for every wave: computed once).
+    calm_gz: GzTable,
     hull: Hull,
     kg: f64,
     rho: f64,
@@ -178,7 +186,8 @@ impl Vessel {
             .try_inverse()
             .ok_or_else(singular)?;
         let volume = hull.hydrostatics(1.0).volume;
-        let gz = |deg: f64| hull.gz(deg.to_radians(), ship.kg, volume, None);
+        let stations = Stations::new(hull);
+        let gz = |deg: f64| stations.gz(deg.to_radians(), ship.kg, volume, None);
         let gm_hull = hull.hydrostatics(ship.rho).km_t - ship.kg;
         if gm_hull <= 0.0 {
             return Err(Error::Inconsistent(format!(
@@ -198,6 +207,15 @@ impl Vessel {
             }
             prev = (d, v);
         }
+        let calm_gz = GzTable::new(
+            hull,
+            ship.kg,
+            ship.lpp,
+            0.0,
+            90f64.to_radians(),
+            gz_heel_steps(),
+            1,
+        )?;
         Ok(Vessel {
             length: ship.lpp,
             mass: m,
@@ -212,6 +230,7 @@ impl Vessel {
             inverse,
             inverse_roll_yaw,
             waves: WaveForceModel::new(hull, ship.rho, ship.g, origin_x, ship.draught),
+            calm_gz,
             hull: hull.clone(),
             kg: ship.kg,
             rho: ship.rho,
@@ -258,11 +277,15 @@ impl Vessel {
         )?;
         let along = lambda / heading.cos().abs().max(0.1);
         let phi_max = 90f64.to_radians();
-        let n_heel = (90.0 / GZ_HEEL_STEP_DEG).round() as usize;
         let gz = GzTable::new(
-            &self.hull, self.kg, along, height, phi_max, n_heel, GZ_PHASES,
+            &self.hull,
+            self.kg,
+            along,
+            height,
+            phi_max,
+            gz_heel_steps(),
+            GZ_PHASES,
         )?;
-        let calm = GzTable::new(&self.hull, self.kg, along, 0.0, phi_max, n_heel, 1)?;
         let k = 2.0 * std::f64::consts::PI / lambda;
         let omega = (self.g * k).sqrt();
         Ok(WaveCase {
@@ -271,7 +294,7 @@ impl Vessel {
             heading,
             forces: self.waves.in_wave(lambda, height),
             gz,
-            calm,
+            calm: self.calm_gz.clone(),
             k,
             celerity: omega / k,
             orbital: 0.5 * height * omega,

@@ -6,7 +6,7 @@
 //! (the usual simplification for GZ in oblique following seas).
 
 use crate::error::Result;
-use crate::hull::stability::WaveProfile;
+use crate::hull::stability::{Stations, WaveProfile};
 use crate::hull::Hull;
 
 /// GZ(φ, phase) [m] for one wave.
@@ -31,6 +31,7 @@ impl GzTable {
         phases: usize,
     ) -> Result<Self> {
         let volume = hull.hydrostatics(1.0).volume;
+        let stations = Stations::new(hull);
         let heels: Vec<f64> = (0..=n_heel)
             .map(|i| phi_max * i as f64 / n_heel as f64)
             .collect();
@@ -45,7 +46,7 @@ impl GzTable {
                 row.push(if phi == 0.0 {
                     0.0
                 } else {
-                    hull.gz(phi, kg, volume, Some(&w))?
+                    stations.gz(phi, kg, volume, Some(&w))?
                 });
             }
             gz.push(row);

@@ -76,10 +76,70 @@ pub fn clip_below(p: &[(f64, f64)], phi: f64, h: f64) -> Vec<(f64, f64)> {
     out
 }
 
+/// Area (and, with `moments`, the first moments) of the part of polygon `p` where
+/// ζ = z cos φ + y sin φ < h, given `(sin φ, cos φ)`: [`clip_below`] followed by
+/// [`polygon_moments`] in one pass and without allocating. The clipped vertices and the
+/// shoelace sums are the same operations in the same order, so the result is the same to the
+/// bit; without `moments`, `sy` and `sz` are 0 (the draught search needs the area only).
+pub fn clipped_moments(p: &[(f64, f64)], (s, c): (f64, f64), h: f64, moments: bool) -> AreaMoments {
+    let n = p.len();
+    if n == 0 {
+        return AreaMoments::default();
+    }
+    let zeta = |q: (f64, f64)| q.1 * c + q.0 * s - h;
+    let (mut a, mut sy, mut sz) = (0.0, 0.0, 0.0);
+    let mut count = 0usize;
+    let (mut first, mut prev) = ((0.0, 0.0), (0.0, 0.0));
+    // One shoelace term per edge of the clipped polygon, as the vertices come.
+    let mut push = |q: (f64, f64)| {
+        if count == 0 {
+            first = q;
+        } else {
+            let cr = prev.0 * q.1 - q.0 * prev.1;
+            a += cr;
+            if moments {
+                sy += (prev.0 + q.0) * cr;
+                sz += (prev.1 + q.1) * cr;
+            }
+        }
+        prev = q;
+        count += 1;
+    };
+    let mut da = zeta(p[0]);
+    for i in 0..n {
+        let (pa, pb) = (p[i], p[(i + 1) % n]);
+        let db = zeta(pb);
+        if da < 0.0 {
+            push(pa);
+        }
+        if (da < 0.0) != (db < 0.0) {
+            let t = da / (da - db);
+            push((pa.0 + t * (pb.0 - pa.0), pa.1 + t * (pb.1 - pa.1)));
+        }
+        da = db;
+    }
+    if count < 3 {
+        return AreaMoments::default();
+    }
+    // The closing edge, last vertex back to the first.
+    let cr = prev.0 * first.1 - first.0 * prev.1;
+    a += cr;
+    if moments {
+        sy += (prev.0 + first.0) * cr;
+        sz += (prev.1 + first.1) * cr;
+    }
+    let sg = a.signum();
+    AreaMoments {
+        area: 0.5 * a * sg,
+        sy: sy / 6.0 * sg,
+        sz: sz / 6.0 * sg,
+    }
+}
+
 impl Section {
     /// Submerged area and moments below the water line ζ = h at heel φ.
     pub fn submerged(&self, phi: f64, h: f64) -> AreaMoments {
-        polygon_moments(&clip_below(&self.points, phi, h))
+        clipped_moments(&self.points, phi.sin_cos(), h, true)
     }
 
     /// Half-breadth at height z [m] (the largest |y| where the polygon's boundary crosses z on
@@ -142,6 +202,24 @@ mod tests {
         assert!(
             (v.half_breadth(2.0) - 2.0).abs() < 1e-12 && (v.half_breadth(6.0) - 4.0).abs() < 1e-12
         );
+    }
+
+    #[test]
+    fn streaming_clip_is_clip_then_shoelace_to_the_bit() {
+        // A flared hard-chine section, cut at many heels and levels (including lines that miss
+        // it and ones that leave one or two vertices).
+        let sec = Section::from_half(0.0, &[(0.0, 0.0), (3.1, 0.9), (4.2, 2.7), (5.9, 7.3)]);
+        for i in 0..=40 {
+            let phi = -1.6 + 0.08 * i as f64;
+            for j in 0..=30 {
+                let h = -7.0 + 0.5 * j as f64;
+                let full = polygon_moments(&clip_below(&sec.points, phi, h));
+                let fast = clipped_moments(&sec.points, phi.sin_cos(), h, true);
+                assert_eq!(full, fast, "φ {phi} h {h}");
+                let area = clipped_moments(&sec.points, phi.sin_cos(), h, false);
+                assert_eq!(area.area.to_bits(), full.area.to_bits());
+            }
+        }
     }
 
     #[test]

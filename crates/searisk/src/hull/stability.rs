@@ -10,6 +10,7 @@
 //! GZ = η_G − η_B with the earth-horizontal coordinate η = y cos φ − z sin φ (y to port, z up
 //! from the baseline, φ starboard down): positive GZ rights the ship.
 
+use super::section::clipped_moments;
 use super::Hull;
 use crate::error::{require_in, require_positive, Error, Result};
 use crate::numerics::illinois;
@@ -57,35 +58,74 @@ impl WaveProfile {
     }
 }
 
-/// Immersed volume and its moments ∫y dV, ∫z dV at heel φ with the water line at ζ = h
-/// (+ the wave elevation at each station).
-fn immersed(hull: &Hull, phi: f64, h: f64, wave: Option<&WaveProfile>) -> (f64, f64, f64) {
-    let w = hull.station_weights();
-    let (mut v, mut sy, mut sz) = (0.0, 0.0, 0.0);
-    for (s, &wi) in hull.sections.iter().zip(&w) {
-        let level = h + wave.map_or(0.0, |wv| wv.elevation(s.x));
-        let a = s.submerged(phi, level);
-        v += wi * a.area;
-        sy += wi * a.sy;
-        sz += wi * a.sz;
-    }
-    (v, sy, sz)
+/// The hull's stations prepared for many GZ evaluations: the trapezoid weights are computed
+/// once, and within one evaluation sin φ, cos φ and the wave elevation at each station are
+/// computed once for the whole draught search (only the area is integrated during the search,
+/// the moments once at the root).
+#[derive(Debug, Clone)]
+pub(crate) struct Stations<'a> {
+    hull: &'a Hull,
+    weights: Vec<f64>,
 }
 
-impl Hull {
-    /// GZ [m] at heel φ [rad] for a centre of gravity KG [m] above the baseline and the
-    /// displaced volume `volume` [m³], in calm water or in `wave`.
-    pub fn gz(&self, phi: f64, kg: f64, volume: f64, wave: Option<&WaveProfile>) -> Result<f64> {
-        let (lo0, hi0) = self.sections.iter().flat_map(|s| s.points.iter()).fold(
-            (f64::INFINITY, f64::NEG_INFINITY),
-            |(lo, hi), &(y, z)| {
-                let zeta = z * phi.cos() + y * phi.sin();
+impl<'a> Stations<'a> {
+    pub(crate) fn new(hull: &'a Hull) -> Self {
+        Stations {
+            hull,
+            weights: hull.station_weights(),
+        }
+    }
+
+    /// Immersed volume and its moments ∫y dV, ∫z dV (with `moments`; else 0) at heel φ given
+    /// as (sin φ, cos φ), with the water line at ζ = h + `elevation[i]` at station i.
+    fn immersed(
+        &self,
+        sc: (f64, f64),
+        h: f64,
+        elevation: &[f64],
+        moments: bool,
+    ) -> (f64, f64, f64) {
+        let (mut v, mut sy, mut sz) = (0.0, 0.0, 0.0);
+        for ((s, &wi), &e) in self.hull.sections.iter().zip(&self.weights).zip(elevation) {
+            let a = clipped_moments(&s.points, sc, h + e, moments);
+            v += wi * a.area;
+            sy += wi * a.sy;
+            sz += wi * a.sz;
+        }
+        (v, sy, sz)
+    }
+
+    /// GZ [m]: see [`Hull::gz`].
+    pub(crate) fn gz(
+        &self,
+        phi: f64,
+        kg: f64,
+        volume: f64,
+        wave: Option<&WaveProfile>,
+    ) -> Result<f64> {
+        let sc = phi.sin_cos();
+        let (s, c) = sc;
+        let (lo0, hi0) = self
+            .hull
+            .sections
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &(y, z)| {
+                let zeta = z * c + y * s;
                 (lo.min(zeta), hi.max(zeta))
-            },
-        );
+            });
         let amp = wave.map_or(0.0, |w| w.height);
         let (lo, hi) = (lo0 - amp, hi0 + amp);
-        if immersed(self, phi, hi, wave).0 < volume {
+        // The water line at ζ = h + ζ_w(x): the elevation of each station, once.
+        let elevation: Vec<f64> = self
+            .hull
+            .sections
+            .iter()
+            .map(|s| wave.map_or(0.0, |wv| wv.elevation(s.x)))
+            .collect();
+        let volume_at = |h: f64| self.immersed(sc, h, &elevation, false).0;
+        let v_hi = volume_at(hi);
+        if v_hi < volume {
             return Err(Error::Inconsistent(format!(
                 "the hull cannot float {volume:.1} m³ at heel {:.1}°: it is submerged",
                 phi.to_degrees()
@@ -93,14 +133,21 @@ impl Hull {
         }
         // V(h) − ∇ increases with h: Illinois regula falsi on the bracket (a few iterations
         // instead of bisection's forty), to 1e-10 relative in volume.
-        let f = |h: f64| immersed(self, phi, h, wave).0 - volume;
-        let h = illinois(f, (lo, f(lo)), (hi, f(hi)), 200, |_, fh, lo, hi| {
+        let f = |h: f64| volume_at(h) - volume;
+        let h = illinois(f, (lo, f(lo)), (hi, v_hi - volume), 200, |_, fh, lo, hi| {
             fh.abs() <= 1e-10 * volume || hi - lo < 1e-12
         });
-        let (v, sy, sz) = immersed(self, phi, h, wave);
-        let (s, c) = phi.sin_cos();
+        let (v, sy, sz) = self.immersed(sc, h, &elevation, true);
         let eta_b = (sy * c - sz * s) / v;
         Ok(-kg * s - eta_b)
+    }
+}
+
+impl Hull {
+    /// GZ [m] at heel φ [rad] for a centre of gravity KG [m] above the baseline and the
+    /// displaced volume `volume` [m³], in calm water or in `wave`.
+    pub fn gz(&self, phi: f64, kg: f64, volume: f64, wave: Option<&WaveProfile>) -> Result<f64> {
+        Stations::new(self).gz(phi, kg, volume, wave)
     }
 
     /// The GZ curve at the given heel angles [deg] at the design displacement.
