@@ -187,7 +187,13 @@ impl Vessel {
             .ok_or_else(singular)?;
         let volume = hull.hydrostatics(1.0).volume;
         let stations = Stations::new(hull);
-        let gz = |deg: f64| stations.gz(deg.to_radians(), ship.kg, volume, None);
+        // Each heel's draught search starts from the previous heel's water level.
+        let mut level = None;
+        let mut gz = |deg: f64| -> Result<f64> {
+            let (g, h) = stations.gz_level(deg.to_radians(), ship.kg, volume, None, level)?;
+            level = Some(h);
+            Ok(g)
+        };
         let gm_hull = hull.hydrostatics(ship.rho).km_t - ship.kg;
         if gm_hull <= 0.0 {
             return Err(Error::Inconsistent(format!(

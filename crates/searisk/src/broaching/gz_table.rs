@@ -36,19 +36,34 @@ impl GzTable {
             .map(|i| phi_max * i as f64 / n_heel as f64)
             .collect();
         let mut gz = Vec::with_capacity(heels.len());
+        // The water levels of the previous row, to start each draught search near its root:
+        // from the previous phase, corrected by the change between the same phases one heel
+        // step lower (Stations::gz_level; round-off-level differences from a cold search).
+        let mut below: Option<Vec<f64>> = None;
         for &phi in &heels {
             let mut row = Vec::with_capacity(phases);
+            if phi == 0.0 {
+                // Upright GZ is zero by symmetry (the computed one is round-off).
+                row.resize(phases, 0.0);
+                gz.push(row);
+                continue;
+            }
+            let mut levels: Vec<f64> = Vec::with_capacity(phases);
             for j in 0..phases {
                 // Amidships j/phases of a wave length ahead of the crest.
                 let crest = -wave_length * j as f64 / phases as f64;
                 let w = WaveProfile::new(wave_length, wave_height, crest)?;
-                // Upright GZ is zero by symmetry (the computed one is round-off).
-                row.push(if phi == 0.0 {
-                    0.0
-                } else {
-                    stations.gz(phi, kg, volume, Some(&w))?
-                });
+                let guess = match (levels.last(), &below) {
+                    (Some(&h), Some(b)) => Some(h + b[j] - b[j - 1]),
+                    (Some(&h), None) => Some(h),
+                    (None, Some(b)) => Some(b[0]),
+                    (None, None) => None,
+                };
+                let (g, h) = stations.gz_level(phi, kg, volume, Some(&w), guess)?;
+                row.push(g);
+                levels.push(h);
             }
+            below = Some(levels);
             gz.push(row);
         }
         Ok(GzTable { heels, phases, gz })

@@ -136,6 +136,51 @@ pub fn clipped_moments(p: &[(f64, f64)], (s, c): (f64, f64), h: f64, moments: bo
     }
 }
 
+/// Area of the part of polygon `p` below the water line ζ = h at heel φ (given as
+/// `(sin φ, cos φ)`), and the water line's chord b = dA/dh: the length of the line ζ = h
+/// inside the polygon (the sum of the signed earth-horizontal coordinates
+/// η = y cos φ − z sin φ of the crossings, exact for any simple polygon).
+pub fn clipped_area_chord(p: &[(f64, f64)], (s, c): (f64, f64), h: f64) -> (f64, f64) {
+    let n = p.len();
+    if n == 0 {
+        return (0.0, 0.0);
+    }
+    let zeta = |q: (f64, f64)| q.1 * c + q.0 * s - h;
+    let (mut a, mut chord) = (0.0, 0.0);
+    let mut count = 0usize;
+    let (mut first, mut prev) = ((0.0, 0.0), (0.0, 0.0));
+    let mut push = |q: (f64, f64)| {
+        if count == 0 {
+            first = q;
+        } else {
+            a += prev.0 * q.1 - q.0 * prev.1;
+        }
+        prev = q;
+        count += 1;
+    };
+    let mut da = zeta(p[0]);
+    for i in 0..n {
+        let (pa, pb) = (p[i], p[(i + 1) % n]);
+        let db = zeta(pb);
+        if da < 0.0 {
+            push(pa);
+        }
+        if (da < 0.0) != (db < 0.0) {
+            let t = da / (da - db);
+            let q = (pa.0 + t * (pb.0 - pa.0), pa.1 + t * (pb.1 - pa.1));
+            let eta = q.0 * c - q.1 * s;
+            chord += if da < 0.0 { eta } else { -eta };
+            push(q);
+        }
+        da = db;
+    }
+    if count < 3 {
+        return (0.0, chord.abs());
+    }
+    a += prev.0 * first.1 - first.0 * prev.1;
+    (0.5 * a.abs(), chord.abs())
+}
+
 impl Section {
     /// Submerged area and moments below the water line ζ = h at heel φ.
     pub fn submerged(&self, phi: f64, h: f64) -> AreaMoments {
@@ -220,6 +265,29 @@ mod tests {
                 assert_eq!(area.area.to_bits(), full.area.to_bits());
             }
         }
+    }
+
+    #[test]
+    fn the_chord_is_the_derivative_of_the_area() {
+        let sec = Section::from_half(0.0, &[(0.0, 0.0), (3.1, 0.9), (4.2, 2.7), (5.9, 7.3)]);
+        for phi in [0.0, 0.2, -0.5, 0.9, 1.4] {
+            let sc = f64::sin_cos(phi);
+            for h in [0.4, 1.3, 2.2, 4.0, 6.1] {
+                let (a, b) = clipped_area_chord(&sec.points, sc, h);
+                assert_eq!(a, clipped_moments(&sec.points, sc, h, false).area);
+                let d = 1e-6;
+                let num = (clipped_moments(&sec.points, sc, h + d, false).area
+                    - clipped_moments(&sec.points, sc, h - d, false).area)
+                    / (2.0 * d);
+                assert!(
+                    (b - num).abs() < 1e-6 * b.max(1.0),
+                    "φ {phi} h {h}: {b} vs {num}"
+                );
+            }
+        }
+        // Upright box of breadth 10: the chord is the breadth.
+        let r = rect(10.0, 6.0);
+        assert!((clipped_area_chord(&r.points, (0.0, 1.0), 2.0).1 - 10.0).abs() < 1e-12);
     }
 
     #[test]

@@ -10,7 +10,7 @@
 //! GZ = η_G − η_B with the earth-horizontal coordinate η = y cos φ − z sin φ (y to port, z up
 //! from the baseline, φ starboard down): positive GZ rights the ship.
 
-use super::section::clipped_moments;
+use super::section::{clipped_area_chord, clipped_moments};
 use super::Hull;
 use crate::error::{require_in, require_positive, Error, Result};
 use crate::numerics::illinois;
@@ -103,6 +103,23 @@ impl<'a> Stations<'a> {
         volume: f64,
         wave: Option<&WaveProfile>,
     ) -> Result<f64> {
+        Ok(self.gz_level(phi, kg, volume, wave, None)?.0)
+    }
+
+    /// GZ [m] and the water level h [m] found for it. With a `guess` of h (the level at a
+    /// neighbouring heel or wave phase), the draught search takes Newton steps with
+    /// dV/dh = Σ w·b (b the water line's chord in each section), kept inside the bracket, to the
+    /// same tolerance as the Illinois search (1e-10 relative in volume), and falls back to it
+    /// when the steps leave the bracket or do not converge in a few steps. The two searches stop
+    /// at different points within the tolerance, so GZ differs between them at round-off level.
+    pub(crate) fn gz_level(
+        &self,
+        phi: f64,
+        kg: f64,
+        volume: f64,
+        wave: Option<&WaveProfile>,
+        guess: Option<f64>,
+    ) -> Result<(f64, f64)> {
         let sc = phi.sin_cos();
         let (s, c) = sc;
         let (lo0, hi0) = self
@@ -123,23 +140,68 @@ impl<'a> Stations<'a> {
             .iter()
             .map(|s| wave.map_or(0.0, |wv| wv.elevation(s.x)))
             .collect();
-        let volume_at = |h: f64| self.immersed(sc, h, &elevation, false).0;
-        let v_hi = volume_at(hi);
-        if v_hi < volume {
-            return Err(Error::Inconsistent(format!(
-                "the hull cannot float {volume:.1} m³ at heel {:.1}°: it is submerged",
-                phi.to_degrees()
-            )));
-        }
-        // V(h) − ∇ increases with h: Illinois regula falsi on the bracket (a few iterations
-        // instead of bisection's forty), to 1e-10 relative in volume.
-        let f = |h: f64| volume_at(h) - volume;
-        let h = illinois(f, (lo, f(lo)), (hi, v_hi - volume), 200, |_, fh, lo, hi| {
-            fh.abs() <= 1e-10 * volume || hi - lo < 1e-12
-        });
+        let tol = 1e-10 * volume;
+        let newton = guess.and_then(|g| self.newton(sc, &elevation, volume, (lo, hi), g, tol));
+        let h = match newton {
+            Some(h) => h,
+            None => {
+                let volume_at = |h: f64| self.immersed(sc, h, &elevation, false).0;
+                let v_hi = volume_at(hi);
+                if v_hi < volume {
+                    return Err(Error::Inconsistent(format!(
+                        "the hull cannot float {volume:.1} m³ at heel {:.1}°: it is submerged",
+                        phi.to_degrees()
+                    )));
+                }
+                // V(h) − ∇ increases with h: Illinois regula falsi on the bracket (a few
+                // iterations instead of bisection's forty), to 1e-10 relative in volume.
+                let f = |h: f64| volume_at(h) - volume;
+                illinois(f, (lo, f(lo)), (hi, v_hi - volume), 200, |_, fh, lo, hi| {
+                    fh.abs() <= tol || hi - lo < 1e-12
+                })
+            }
+        };
         let (v, sy, sz) = self.immersed(sc, h, &elevation, true);
         let eta_b = (sy * c - sz * s) / v;
-        Ok(-kg * s - eta_b)
+        Ok((-kg * s - eta_b, h))
+    }
+
+    /// Newton's method for V(h) = ∇ from `h` inside (lo, hi); None when a step leaves the
+    /// bracket (narrowed as it goes), the slope vanishes or 8 steps do not reach `tol`.
+    fn newton(
+        &self,
+        sc: (f64, f64),
+        elevation: &[f64],
+        volume: f64,
+        (mut lo, mut hi): (f64, f64),
+        mut h: f64,
+        tol: f64,
+    ) -> Option<f64> {
+        for _ in 0..8 {
+            if !(h > lo && h < hi) {
+                return None;
+            }
+            let (mut v, mut dv) = (0.0, 0.0);
+            for ((s, &wi), &e) in self.hull.sections.iter().zip(&self.weights).zip(elevation) {
+                let (a, b) = clipped_area_chord(&s.points, sc, h + e);
+                v += wi * a;
+                dv += wi * b;
+            }
+            let f = v - volume;
+            if f.abs() <= tol {
+                return Some(h);
+            }
+            if f < 0.0 {
+                lo = h;
+            } else {
+                hi = h;
+            }
+            if !(dv > 0.0) {
+                return None;
+            }
+            h -= f / dv;
+        }
+        None
     }
 }
 
