@@ -3,7 +3,7 @@
 //! symmetry, calm water, events, and the qualitative broaching range of the published
 //! naval-vessel coefficient set.
 
-use searisk::broaching::broach_map::{boundary, broach_map, BroachCase};
+use searisk::broaching::broach_map::{boundary, broach_map, scan_to_zone, BroachCase};
 use searisk::broaching::events::{Thresholds, Zone};
 use searisk::broaching::four_dof::{
     critical_phase, simulate, ModelKind, RunOptions, Timing, Vessel,
@@ -169,6 +169,21 @@ fn naval_vessel_broaches_in_steep_quartering_seas_and_not_in_gentle_ones() {
     assert_eq!(b[0].3, None);
     let fb = b[1].3.unwrap();
     assert!((0.25..=0.45).contains(&fb), "broaching from Fn {fb}");
+    // The scan of the `assess` line runs the same cases up to the first broaching only, and
+    // the extra Froude numbers beside: the same outcomes.
+    let steep_fn: Vec<f64> = cases[4..].iter().map(|c| c.froude).collect();
+    let scan = scan_to_zone(
+        &v,
+        &[(0.1, 1.5, 20f64.to_radians())],
+        &steep_fn,
+        Zone::Broaching,
+        &[steep_fn[5]],
+        &|_| RunOptions::default(),
+    )
+    .unwrap();
+    let k = steep.iter().position(|z| *z >= Zone::Broaching).unwrap();
+    assert_eq!(scan[0].ascending, out[4..=4 + k]);
+    assert_eq!(scan[0].extra, out[9..10]);
     // Broaching sets in at or below the surf-riding threshold of the same wave
     // (docs/decisions.md#k-br item 7).
     let hull = ship.generated_hull().unwrap().unwrap();

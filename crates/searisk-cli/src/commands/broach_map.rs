@@ -6,7 +6,7 @@ use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;
 
-use searisk::broaching::broach_map::{boundary, broach_map, zone_counts, BroachCase};
+use searisk::broaching::broach_map::{boundary, broach_map, scan_to_zone, zone_counts, BroachCase};
 use searisk::broaching::events::Zone;
 use searisk::broaching::four_dof::{Outcome, RunOptions, Vessel};
 use searisk::broaching::surf_riding::{melnikov_threshold, surge_force_amplitude};
@@ -228,8 +228,9 @@ fn map_svg(
 }
 
 /// The broaching lines of `searisk assess`: the 4-DOF model in a regular wave of λ/L = 1.5 and
-/// H/λ = 1/20 at 10°, 20° and 30° from dead astern, on a Fn grid of 0.05 and at the service
-/// speed. Nothing when the ship has no [hull] or [propulsion] (the SGISC lines say so).
+/// H/λ = 1/20 at 10°, 20° and 30° from dead astern, on a Fn grid of 0.05 from 0.2 up to the
+/// first broaching (or capsize), and at the service speed. Nothing when the ship has no [hull]
+/// or [propulsion] (the SGISC lines say so).
 pub fn assess_lines(ship: &Ship, ship_path: &std::path::Path) -> Result<Vec<String>> {
     if ship.hull.is_none() || ship.propulsion.is_none() {
         return Ok(Vec::new());
@@ -238,34 +239,30 @@ pub fn assess_lines(ship: &Ship, ship_path: &std::path::Path) -> Result<Vec<Stri
     let vessel = Vessel::new(ship, &hull)?;
     let (r, s) = (1.5, 1.0 / 20.0);
     let service = ship.service_speed.map(|v| ship.froude(v));
-    let mut froudes: Vec<f64> = (0..=10).map(|i| 0.2 + 0.05 * i as f64).collect();
-    froudes.extend(service.filter(|f| *f <= 1.5));
+    let froudes: Vec<f64> = (0..=10).map(|i| 0.2 + 0.05 * i as f64).collect();
+    // The ship file keeps the service speed at Fn ≤ 1 (searisk::ship::MAX_FROUDE).
+    let extra: Vec<f64> = service.filter(|f| *f <= 1.5).into_iter().collect();
     let headings = [10.0, 20.0, 30.0];
-    let cases: Vec<BroachCase> = headings
+    let waves: Vec<(f64, f64, f64)> = headings
         .iter()
-        .flat_map(|h| {
-            froudes.iter().map(move |&froude| BroachCase {
-                steepness: s,
-                lambda_over_l: r,
-                froude,
-                heading: f64::to_radians(*h),
-            })
-        })
+        .map(|h: &f64| (s, r, h.to_radians()))
         .collect();
-    let outcomes = broach_map(&vessel, &cases, &|_| RunOptions::default(), &|_, _| {})?;
-    let grid = cases.len() / headings.len();
+    // Only the runs the line reports: Fn upwards to the first broaching (or capsize), and the
+    // service speed.
+    let scans = scan_to_zone(&vessel, &waves, &froudes, Zone::Broaching, &extra, &|_| {
+        RunOptions::default()
+    })?;
     let mut parts = Vec::new();
-    for (i, h) in headings.iter().enumerate() {
-        let block = &outcomes[i * grid..(i + 1) * grid];
-        let lowest = froudes[..11]
+    for (scan, h) in scans.iter().zip(&headings) {
+        let lowest = froudes
             .iter()
-            .zip(block)
+            .zip(&scan.ascending)
             .find(|(_, o)| o.zone >= Zone::Broaching)
             .map_or("none up to Fn 0.7".to_string(), |(f, o)| {
                 format!("{} from Fn {f:.2}", o.zone.name())
             });
-        let at_service = service.map_or(String::new(), |_| {
-            format!(", {} at service speed", block[grid - 1].zone.name())
+        let at_service = scan.extra.first().map_or(String::new(), |o| {
+            format!(", {} at service speed", o.zone.name())
         });
         parts.push(format!("{h} deg: {lowest}{at_service}"));
     }

@@ -69,6 +69,62 @@ pub fn broach_map(
         .collect()
 }
 
+/// The runs of one wave that its boundary along Froude number needs: see [`scan_to_zone`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scan {
+    /// Outcomes at the Froude numbers in the order given, up to and including the first whose
+    /// zone is at least the one asked for (all of them when none reaches it).
+    pub ascending: Vec<Outcome>,
+    /// Outcomes at the extra Froude numbers, in the order given.
+    pub extra: Vec<Outcome>,
+}
+
+/// For each wave (H/λ, λ/L, χ_c) of `waves`: the outcomes at `froudes` in order until the first
+/// in `zone` or a worse one (the later Froude numbers are not run), and at the `extra` Froude
+/// numbers. Waves are prepared and run in parallel, the extra runs beside the scan; each
+/// outcome is the one [`broach_map`] gives for the same case, whatever the thread count.
+pub fn scan_to_zone(
+    vessel: &Vessel,
+    waves: &[(f64, f64, f64)],
+    froudes: &[f64],
+    zone: Zone,
+    extra: &[f64],
+    options: &(dyn Fn(&WaveCase) -> RunOptions + Sync),
+) -> Result<Vec<Scan>> {
+    waves
+        .par_iter()
+        .map(|&(steepness, lambda_over_l, heading)| {
+            let lambda = lambda_over_l * vessel.length;
+            let w = vessel.prepare(lambda, steepness * lambda, heading)?;
+            let opts = options(&w);
+            let (ascending, extra) = rayon::join(
+                || -> Result<Vec<Outcome>> {
+                    let mut v = Vec::new();
+                    for &f in froudes {
+                        let o = simulate(vessel, &w, f, &opts)?;
+                        let reached = o.zone >= zone;
+                        v.push(o);
+                        if reached {
+                            break;
+                        }
+                    }
+                    Ok(v)
+                },
+                || -> Result<Vec<Outcome>> {
+                    extra
+                        .par_iter()
+                        .map(|&f| simulate(vessel, &w, f, &opts))
+                        .collect()
+                },
+            );
+            Ok(Scan {
+                ascending: ascending?,
+                extra: extra?,
+            })
+        })
+        .collect()
+}
+
 /// Counts of each zone, in the order of [`Zone::ALL`].
 pub fn zone_counts(outcomes: &[Outcome]) -> [usize; 4] {
     let mut n = [0; 4];
