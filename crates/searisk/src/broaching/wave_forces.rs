@@ -45,6 +45,8 @@ pub struct WaveForceModel {
 pub struct RegularWaveForces {
     /// (x, S·Δx·e^{−kd/2}, z lever) per station.
     stations: Vec<(f64, f64, f64)>,
+    /// The station spacing Δx [m] when the stations are evenly spaced (to 1e-12 of their span).
+    spacing: Option<f64>,
     k: f64,
     /// ρgka [N/m³]: the force per unit of the volume sums.
     scale: f64,
@@ -77,6 +79,7 @@ impl WaveForceModel {
     pub fn in_wave(&self, wave_length: f64, wave_height: f64) -> RegularWaveForces {
         let k = 2.0 * std::f64::consts::PI / wave_length;
         RegularWaveForces {
+            spacing: even_spacing(&self.stations),
             stations: self
                 .stations
                 .iter()
@@ -101,14 +104,34 @@ impl RegularWaveForces {
     }
 
     /// Loads at heading χ [rad] with the reference point at ξ [m] from a trough.
+    ///
+    /// On evenly spaced stations the phase k(ξ + x cos χ) advances by δ = kΔx cos χ from one
+    /// station to the next, so sin and cos follow by one rotation per station,
+    /// (s, c) ← (s cos δ + c sin δ, c cos δ − s sin δ), from a single `sin_cos` (instead of
+    /// one `sin` per station): the same sums to round-off (about 1e-15 relative per station).
     pub fn loads(&self, chi: f64, xi: f64) -> WaveLoads {
         let (sc, cc) = chi.sin_cos();
         let (mut i0, mut i1, mut iz) = (0.0, 0.0, 0.0);
-        for &(x, w, dz) in &self.stations {
-            let v = w * (self.k * (xi + x * cc)).sin();
-            i0 += v;
-            i1 += x * v;
-            iz += dz * v;
+        match (self.spacing, self.stations.first()) {
+            (Some(dx), Some(&(x0, _, _))) => {
+                let (mut s, mut c) = (self.k * (xi + x0 * cc)).sin_cos();
+                let (sd, cd) = (self.k * dx * cc).sin_cos();
+                for &(x, w, dz) in &self.stations {
+                    let v = w * s;
+                    i0 += v;
+                    i1 += x * v;
+                    iz += dz * v;
+                    (s, c) = (s * cd + c * sd, c * cd - s * sd);
+                }
+            }
+            _ => {
+                for &(x, w, dz) in &self.stations {
+                    let v = w * (self.k * (xi + x * cc)).sin();
+                    i0 += v;
+                    i1 += x * v;
+                    iz += dz * v;
+                }
+            }
         }
         let f = self.scale;
         WaveLoads {
@@ -118,6 +141,22 @@ impl RegularWaveForces {
             roll: -f * sc * iz,
         }
     }
+}
+
+/// Δx when the stations' x lie on x₀ + iΔx to 1e-12 of their span (as generated hulls' do).
+fn even_spacing(stations: &[(f64, f64, f64, f64)]) -> Option<f64> {
+    let (first, last) = (stations.first()?.0, stations.last()?.0);
+    let n = stations.len();
+    if n < 2 {
+        return None;
+    }
+    let dx = (last - first) / (n - 1) as f64;
+    let tol = 1e-12 * (last - first).abs();
+    stations
+        .iter()
+        .enumerate()
+        .all(|(i, st)| (st.0 - (first + i as f64 * dx)).abs() <= tol)
+        .then_some(dx)
 }
 
 #[cfg(test)]
@@ -163,6 +202,47 @@ mod tests {
         }
         // The surge force sweeps its amplitude f over a wave length.
         assert!((peak / f - 1.0).abs() < 0.01, "{peak} vs {f}");
+    }
+
+    #[test]
+    fn the_rotation_on_even_stations_gives_the_direct_sums() {
+        let h = Ship::from_toml(SSC3_TOML)
+            .unwrap()
+            .generated_hull()
+            .unwrap()
+            .unwrap();
+        let w = WaveForceModel::new(&h, 1025.0, 9.81, -10.5, 2.6).in_wave(132.0, 6.6);
+        assert!(w.spacing.is_some());
+        let direct = RegularWaveForces {
+            spacing: None,
+            ..w.clone()
+        };
+        // Against the sums of the terms' magnitudes (the loads themselves may cancel).
+        let big: f64 = w.scale
+            * w.stations
+                .iter()
+                .map(|s| s.1 * (1.0 + s.0.abs() + s.2.abs()))
+                .sum::<f64>();
+        for (chi, xi) in [
+            (0.0, 3.0),
+            (0.3, 47.0),
+            (-0.5, 101.0),
+            (1.2, -20.0),
+            (3.0, 7.5),
+        ] {
+            let (a, b) = (w.loads(chi, xi), direct.loads(chi, xi));
+            for (p, q) in [
+                (a.surge, b.surge),
+                (a.sway, b.sway),
+                (a.roll, b.roll),
+                (a.yaw, b.yaw),
+            ] {
+                assert!((p - q).abs() < 1e-13 * big, "χ {chi} ξ {xi}: {p} vs {q}");
+            }
+        }
+        // Uneven stations keep the direct sum.
+        let s = [0.0, 1.0, 2.5, 4.0].map(|x| (x, 1.0, 1.0, 0.0)).to_vec();
+        assert_eq!(even_spacing(&s), None);
     }
 
     #[test]
