@@ -40,6 +40,15 @@ impl GzTable {
         // from the previous phase, corrected by the change between the same phases one heel
         // step lower (Stations::gz_level; round-off-level differences from a cold search).
         let mut below: Option<Vec<f64>> = None;
+        // A hull symmetric fore and aft has GZ(φ, phase) = GZ(φ, −phase) (the crest mirrored
+        // about amidships; trim is fixed): phases 0…N/2 are computed and the others mirrored.
+        // The check allows round-off (generated hulls are symmetric to about 1e-16 of L), so
+        // the mirrored values differ from computed ones at round-off level only.
+        let computed = if hull.is_fore_aft_symmetric(1e-12) {
+            phases / 2 + 1
+        } else {
+            phases
+        };
         for &phi in &heels {
             let mut row = Vec::with_capacity(phases);
             if phi == 0.0 {
@@ -49,7 +58,7 @@ impl GzTable {
                 continue;
             }
             let mut levels: Vec<f64> = Vec::with_capacity(phases);
-            for j in 0..phases {
+            for j in 0..computed.min(phases) {
                 // Amidships j/phases of a wave length ahead of the crest.
                 let crest = -wave_length * j as f64 / phases as f64;
                 let w = WaveProfile::new(wave_length, wave_height, crest)?;
@@ -62,6 +71,9 @@ impl GzTable {
                 let (g, h) = stations.gz_level(phi, kg, volume, Some(&w), guess)?;
                 row.push(g);
                 levels.push(h);
+            }
+            for j in row.len()..phases {
+                row.push(row[phases - j]);
             }
             below = Some(levels);
             gz.push(row);
@@ -111,11 +123,18 @@ mod tests {
             let w = WaveProfile::new(lam, hh, -phase * lam).unwrap();
             h.gz(phi, kg, vol, Some(&w)).unwrap()
         };
+        // The generated hull is symmetric fore and aft (to round-off): phases past 12 are
+        // mirrored, and agree with direct values as well as computed ones.
+        assert!(h.is_fore_aft_symmetric(1e-12));
+        let mut skew = h.clone();
+        skew.sections[3].points[5].0 += 1e-6;
+        assert!(!skew.is_fore_aft_symmetric(1e-12));
         // Nodes.
         for (phi, j) in [
             (10f64.to_radians(), 0),
             (30f64.to_radians(), 6),
             (50f64.to_radians(), 13),
+            (20f64.to_radians(), 19),
         ] {
             let ph = j as f64 / 24.0;
             assert!((t.gz(phi, ph) - direct(phi, ph)).abs() < 1e-9);

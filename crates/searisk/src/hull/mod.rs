@@ -50,6 +50,22 @@ impl Hull {
         self.sections[self.sections.len() - 1].x - self.sections[0].x
     }
 
+    /// Whether the hull is symmetric fore and aft: station i mirrors station n − 1 − i
+    /// (x → −x, the same section points), to `tol` of the hull's length.
+    pub fn is_fore_aft_symmetric(&self, tol: f64) -> bool {
+        let n = self.sections.len();
+        let eps = tol * self.length();
+        (0..n).all(|i| {
+            let (a, b) = (&self.sections[i], &self.sections[n - 1 - i]);
+            (a.x + b.x).abs() <= eps
+                && a.points.len() == b.points.len()
+                && a.points
+                    .iter()
+                    .zip(&b.points)
+                    .all(|(p, q)| (p.0 - q.0).abs() <= eps && (p.1 - q.1).abs() <= eps)
+        })
+    }
+
     /// Trapezoid weights of the stations for ∫ f dx.
     pub(crate) fn station_weights(&self) -> Vec<f64> {
         let x: Vec<f64> = self.sections.iter().map(|s| s.x).collect();
