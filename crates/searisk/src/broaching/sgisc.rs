@@ -11,6 +11,8 @@
 //!   𝓛(ν) = 2/(1 + (1 + ν²)^{−½}), with R = √2 H/H_s, τ = √(2πλ/g)/T₀₁, T₀₁ = 1.086 T_z and
 //!   ν = 0.425 [to verify]. The grid sum is not renormalised.
 
+use rayon::prelude::*;
+
 use crate::error::{Error, Result};
 
 /// R_SR of the criterion.
@@ -31,9 +33,24 @@ pub fn longuet_higgins(r: f64, tau: f64, nu: f64) -> f64 {
     if r <= 0.0 || tau <= 0.0 {
         return 0.0;
     }
+    let e = density_exponent(tau, nu);
+    density_prefactor(nu) * r * r / (tau * tau) * (-r * r * e).exp()
+}
+
+/// 𝓛(ν)·2/(√π ν): the constant factor of [`longuet_higgins`].
+fn density_prefactor(nu: f64) -> f64 {
     let l = 2.0 / (1.0 + 1.0 / (1.0 + nu * nu).sqrt());
-    let e = 1.0 + (1.0 - 1.0 / tau).powi(2) / (nu * nu);
-    l * 2.0 / (std::f64::consts::PI.sqrt() * nu) * r * r / (tau * tau) * (-r * r * e).exp()
+    l * 2.0 / (std::f64::consts::PI.sqrt() * nu)
+}
+
+/// 1 + (1 − 1/τ)²/ν²: the exponent of [`longuet_higgins`] per R².
+fn density_exponent(tau: f64, nu: f64) -> f64 {
+    1.0 + (1.0 - 1.0 / tau).powi(2) / (nu * nu)
+}
+
+/// τ = √(2πλ/g)/T₀₁ with T₀₁ = 1.086 T_z.
+fn period_ratio(lambda: f64, tz: f64, g: f64) -> f64 {
+    (2.0 * std::f64::consts::PI * lambda / g).sqrt() / (1.086 * tz)
 }
 
 /// Weight w_ij of the local wave (s, r) of cell size `(Δs, Δr)` in the sea state (H_s, T_z) for
@@ -41,8 +58,32 @@ pub fn longuet_higgins(r: f64, tau: f64, nu: f64) -> f64 {
 pub fn weight(s: f64, r: f64, hs: f64, tz: f64, length: f64, g: f64, (ds, dr): (f64, f64)) -> f64 {
     let lambda = r * length;
     let big_r = std::f64::consts::SQRT_2 * s * lambda / hs;
-    let tau = (2.0 * std::f64::consts::PI * lambda / g).sqrt() / (1.086 * tz);
+    let tau = period_ratio(lambda, tz, g);
     longuet_higgins(big_r, tau, NU) * length * tau / (std::f64::consts::SQRT_2 * hs) * ds * dr
+}
+
+/// [`weight`] of every cell of the grid for one sea state, in grid order (r outer, s inner),
+/// with what depends on r, H_s and T_z only (λ, τ, the exponent) computed once per r: the same
+/// operations in the same order, so the same values to the bit.
+fn sea_state_weights(hs: f64, tz: f64, length: f64, g: f64) -> Vec<f64> {
+    let (r, s, dr, ds) = grid();
+    let pre = density_prefactor(NU);
+    let mut out = Vec::with_capacity(r.len() * s.len());
+    for &ri in &r {
+        let lambda = ri * length;
+        let tau = period_ratio(lambda, tz, g);
+        let e = density_exponent(tau, NU);
+        for &sj in &s {
+            let big_r = std::f64::consts::SQRT_2 * sj * lambda / hs;
+            let density = if big_r <= 0.0 || tau <= 0.0 {
+                0.0
+            } else {
+                pre * big_r * big_r / (tau * tau) * (-big_r * big_r * e).exp()
+            };
+            out.push(density * length * tau / (std::f64::consts::SQRT_2 * hs) * ds * dr);
+        }
+    }
+    out
 }
 
 /// One sea state of the scatter table.
@@ -126,20 +167,22 @@ pub struct LocalWaveWeights {
 impl LocalWaveWeights {
     /// The weights of the sea states (H_s, T_z) for ship length L [m].
     pub fn new(length: f64, g: f64, seas: &[(f64, f64)]) -> Self {
-        let (r, s, dr, ds) = grid();
-        let mut cells = std::collections::HashMap::new();
+        let mut distinct: Vec<(f64, f64)> = Vec::new();
+        let mut seen = std::collections::HashSet::new();
         for &(hs, tz) in seas {
-            cells
-                .entry((hs.to_bits(), tz.to_bits()))
-                .or_insert_with(|| {
-                    r.iter()
-                        .flat_map(|&ri| {
-                            s.iter()
-                                .map(move |&sj| weight(sj, ri, hs, tz, length, g, (ds, dr)))
-                        })
-                        .collect()
-                });
+            if seen.insert((hs.to_bits(), tz.to_bits())) {
+                distinct.push((hs, tz));
+            }
         }
+        let cells = distinct
+            .par_iter()
+            .map(|&(hs, tz)| {
+                (
+                    (hs.to_bits(), tz.to_bits()),
+                    sea_state_weights(hs, tz, length, g),
+                )
+            })
+            .collect();
         LocalWaveWeights { length, cells }
     }
 
@@ -228,6 +271,15 @@ mod tests {
         assert_eq!(table.probability(61.0, 3.0, 6.5, 0.3, &fn_cr), None);
         assert!(table.covers(60.0, &[(3.0, 6.5)]));
         assert!(!table.covers(60.0, &[(3.0, 6.5), (2.0, 5.5)]) && !table.covers(61.0, &[]));
+        // The stored weights are `weight` to the bit.
+        let (r, s, dr, ds) = grid();
+        let w = sea_state_weights(3.0, 6.5, 60.0, 9.81);
+        for (i, ri) in r.iter().enumerate() {
+            for (j, sj) in s.iter().enumerate() {
+                let direct = weight(*sj, *ri, 3.0, 6.5, 60.0, 9.81, (ds, dr));
+                assert_eq!(w[i * s.len() + j].to_bits(), direct.to_bits());
+            }
+        }
         for f in [0.0, 0.2, 0.3, 0.35, 0.45, 0.8] {
             let d = sea_state_probability(f, 60.0, 9.81, 3.0, 6.5, &fn_cr);
             let q = table.probability(60.0, 3.0, 6.5, f, &fn_cr).unwrap();
