@@ -40,24 +40,50 @@ pub fn surge_force_on_stations(
     wave_length: f64,
     wave_height: f64,
 ) -> Result<f64> {
-    let lambda = require_positive("wave length", wave_length, "m")?;
-    // The Level 2 grid reaches H/λ = 0.15, past the breaking limit 1/7: allowed up to 0.2λ.
-    let h = require_in(
-        "wave height",
-        wave_height,
-        0.0,
-        0.2 * lambda,
-        false,
-        "m (0 to 0.2 λ)",
-    )?;
-    let k = 2.0 * std::f64::consts::PI / lambda;
-    let (mut fc, mut fs) = (0.0, 0.0);
-    for st in stations {
-        let a = st.area * (-0.5 * k * st.draught).exp() * st.weight;
-        fc += a * (k * st.x).sin();
-        fs += a * (k * st.x).cos();
+    SurgeForceSums::new(stations, wave_length)?.amplitude(rho, g, wave_height)
+}
+
+/// The station sums of [`surge_force_on_stations`] for one wave length, √(F_C² + F_S²), so that
+/// many wave heights of that length cost one pass over the stations (the same operations, so
+/// the same amplitudes to the bit).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurgeForceSums {
+    lambda: f64,
+    k: f64,
+    root: f64,
+}
+
+impl SurgeForceSums {
+    /// The sums for wave length λ [m].
+    pub fn new(stations: &[StationData], wave_length: f64) -> Result<Self> {
+        let lambda = require_positive("wave length", wave_length, "m")?;
+        let k = 2.0 * std::f64::consts::PI / lambda;
+        let (mut fc, mut fs) = (0.0, 0.0);
+        for st in stations {
+            let a = st.area * (-0.5 * k * st.draught).exp() * st.weight;
+            fc += a * (k * st.x).sin();
+            fs += a * (k * st.x).cos();
+        }
+        Ok(SurgeForceSums {
+            lambda,
+            k,
+            root: (fc * fc + fs * fs).sqrt(),
+        })
     }
-    Ok(rho * g * k * 0.5 * h * (fc * fc + fs * fs).sqrt())
+
+    /// The amplitude f [N] for wave height H [m] in water of density ρ with gravity g.
+    pub fn amplitude(&self, rho: f64, g: f64, wave_height: f64) -> Result<f64> {
+        // The Level 2 grid reaches H/λ = 0.15, past the breaking limit 1/7: allowed up to 0.2λ.
+        let h = require_in(
+            "wave height",
+            wave_height,
+            0.0,
+            0.2 * self.lambda,
+            false,
+            "m (0 to 0.2 λ)",
+        )?;
+        Ok(rho * g * self.k * 0.5 * h * self.root)
+    }
 }
 
 /// Effective thrust T_e(u; n) = τ₀n² + τ₁un + τ₂u² [N] (n in 1/s, u in m/s).

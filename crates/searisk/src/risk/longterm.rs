@@ -309,6 +309,22 @@ pub fn long_term(
         index,
         checks: check_names,
     } = EventNames::new(ship, set, &plan, &rel, fn_cr.is_some(), four_dof);
+    // Every event's slot in `per_year`, looked up once.
+    let check_slots: Vec<usize> = check_names.iter().map(|n| index[n]).collect();
+    let point_slots: Vec<(Option<usize>, Option<usize>)> = rel
+        .iter()
+        .map(|(i, _)| {
+            let p = &ship.points[*i];
+            let slot = |kind: &str| index.get(&format!("{kind}@{}", p.name)).copied();
+            (
+                p.local_draught.and(slot("slamming")),
+                p.freeboard.and(slot("green_water")),
+            )
+        })
+        .collect();
+    let vbm_event = index["vbm_exceedance"];
+    let [surf_event, broaching_event, capsize_event] =
+        ["surf_riding", "broaching", "capsize"].map(|n| index.get(n).copied());
     let mut per_year = vec![0.0; names.len()];
     let total_hours: f64 = legs.iter().map(|l| l.hours_per_year).sum();
     let (mut delay, mut reduced, mut fuel) = (0.0, 0.0, 0.0);
@@ -380,15 +396,10 @@ pub fn long_term(
             let key = key_of(tz);
             let unit = if linear { unit_cache.get(&key) } else { None };
             for cell in leg.scatter.iter().filter(|c| c.tz == tz) {
-                let grid_m = match unit {
-                    Some(u) => u
-                        .iter()
-                        .map(|row| {
-                            row.iter()
-                                .map(|m| m.iter().map(|x| x.scaled(cell.hs * cell.hs)).collect())
-                                .collect()
-                        })
-                        .collect::<Vec<Vec<Vec<Moments>>>>(),
+                // The cell's moments: the unit grid scaled by H_s² where it is used (linear
+                // responses), or this sea state's own grid.
+                let own_grid = match unit {
+                    Some(_) => None,
                     None => {
                         let st = ShortTerm::new(
                             ship,
@@ -396,9 +407,19 @@ pub fn long_term(
                             opts.grid.clone(),
                             responses.clone(),
                         )?;
-                        st.moments_grid(&speeds, &headings, |_, _| {})
+                        Some(st.moments_grid(&speeds, &headings, |_, _| {}))
                     }
                 };
+                let hs2 = cell.hs * cell.hs;
+                let moments_into = |buf: &mut Vec<Moments>, si: usize, j: usize| {
+                    buf.clear();
+                    match (unit, &own_grid) {
+                        (Some(u), _) => buf.extend(u[si][j].iter().map(|x| x.scaled(hs2))),
+                        (None, Some(g)) => buf.extend_from_slice(&g[si][j]),
+                        (None, None) => {}
+                    }
+                };
+                let mut m: Vec<Moments> = Vec::with_capacity(responses.len());
                 for &(v0, wv) in &leg.speeds {
                     for (j, &(beta, wb)) in leg.headings.iter().enumerate() {
                         let w = cell.probability * wv * wb;
@@ -409,7 +430,7 @@ pub fn long_term(
                         let mut chosen = *cands.last().unwrap_or(&v0);
                         let mut checks = Vec::new();
                         for &v in &cands {
-                            let m = &grid_m[speed_index(v)][j];
+                            moments_into(&mut m, speed_index(v), j);
                             let c = plan.evaluate(set, ship, &m[..plan.responses().len()]);
                             let ok = c.iter().all(|x| x.passed());
                             chosen = v;
@@ -418,29 +439,27 @@ pub fn long_term(
                                 break;
                             }
                         }
-                        let m = &grid_m[speed_index(chosen)][j];
+                        moments_into(&mut m, speed_index(chosen), j);
                         let hours = w * leg.hours_per_year;
-                        for (c, n) in checks.iter().zip(&check_names) {
+                        for (c, &e) in checks.iter().zip(&check_slots) {
                             if !c.passed() {
-                                per_year[index[n]] += hours;
+                                per_year[e] += hours;
                             }
                         }
-                        for (i, slot) in &rel {
+                        for ((i, slot), &(slam, green)) in rel.iter().zip(&point_slots) {
                             let p = &ship.points[*i];
-                            if let Some(d) = p.local_draught {
-                                per_year[index[&format!("slamming@{}", p.name)]] +=
-                                    hours * slamming(&m[*slot], d, v_cr).count(3600.0);
+                            if let (Some(d), Some(e)) = (p.local_draught, slam) {
+                                per_year[e] += hours * slamming(&m[*slot], d, v_cr).count(3600.0);
                             }
-                            if let Some(f) = p.freeboard {
-                                per_year[index[&format!("green_water@{}", p.name)]] +=
-                                    hours * green_water(&m[*slot], f).count(3600.0);
+                            if let (Some(f), Some(e)) = (p.freeboard, green) {
+                                per_year[e] += hours * green_water(&m[*slot], f).count(3600.0);
                             }
                         }
                         let vb = &m[vbm_slot];
                         if let Some(t) = vb.zero_crossing_period() {
                             let cycles = hours * 3600.0 / t;
                             let s2 = 2.0 * vb.m0;
-                            per_year[index["vbm_exceedance"]] +=
+                            per_year[vbm_event] +=
                                 cycles * (-(opts.vbm_limit * opts.vbm_limit) / s2).exp();
                             vbm_terms.push((cycles, vb.std()));
                         }
@@ -452,11 +471,11 @@ pub fn long_term(
                         if beta.abs() <= std::f64::consts::FRAC_PI_4 + 1e-9 {
                             let waves = hours * 3600.0 / cell.tz;
                             let froude = ship.froude(chosen);
-                            if let (Some(w), Some(f)) = (weights, fn_cr) {
+                            if let (Some(w), Some(f), Some(e)) = (weights, fn_cr, surf_event) {
                                 let p = w
                                     .probability(ship.lpp, cell.hs, cell.tz, froude, f)
                                     .expect("weights of every cell"); // invariant: covers() above
-                                per_year[index["surf_riding"]] += waves * p;
+                                per_year[e] += waves * p;
                             }
                             if let Some(z) = zones.get(&(chosen.to_bits(), beta.to_bits())) {
                                 let (mut pb, mut pc) = (0.0, 0.0);
@@ -478,8 +497,10 @@ pub fn long_term(
                                         }
                                     }
                                 }
-                                per_year[index["broaching"]] += waves * pb;
-                                per_year[index["capsize"]] += waves * pc;
+                                if let (Some(b), Some(c)) = (broaching_event, capsize_event) {
+                                    per_year[b] += waves * pb;
+                                    per_year[c] += waves * pc;
+                                }
                             }
                         }
                     }

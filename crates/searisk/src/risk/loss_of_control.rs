@@ -9,6 +9,7 @@ use crate::broaching::broach_map::{broach_map, BroachCase};
 use crate::broaching::events::Zone;
 use crate::broaching::four_dof::{RunOptions, Vessel};
 use crate::broaching::sgisc::LocalWaveWeights;
+use crate::broaching::surf_riding::SurgeForceSums;
 use crate::error::Result;
 use crate::Ship;
 
@@ -41,15 +42,19 @@ pub fn surf_riding_grid(ship: &Ship, hull: &crate::hull::Hull) -> Result<Option<
         return Ok(None);
     };
     let stations = hull.station_data();
+    // The grid runs over s for each r: the station sums once per wave length.
+    let mut sums: Option<(f64, SurgeForceSums)> = None;
     crate::broaching::sgisc::critical_grid(|r, s| {
         let lambda = r * ship.lpp;
-        let f = crate::broaching::surf_riding::surge_force_on_stations(
-            &stations,
-            ship.rho,
-            ship.g,
-            lambda,
-            s * lambda,
-        )?;
+        let per_length = match sums {
+            Some((at, q)) if at == lambda => q,
+            _ => {
+                let q = SurgeForceSums::new(&stations, lambda)?;
+                sums = Some((lambda, q));
+                q
+            }
+        };
+        let f = per_length.amplitude(ship.rho, ship.g, s * lambda)?;
         Ok(
             crate::broaching::surf_riding::melnikov_threshold(surge, f, lambda, ship.lpp, ship.g)?
                 .froude,
