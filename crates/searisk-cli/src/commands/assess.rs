@@ -106,7 +106,10 @@ impl Assessment {
     }
 
     /// Runs the statistics: `rows[i][j]` for speed i and heading j.
-    pub fn compute(&self, progress: impl FnMut(usize, usize)) -> Result<Vec<Vec<Vec<StatRow>>>> {
+    pub fn compute(
+        &self,
+        progress: impl Fn(usize, usize) + Sync,
+    ) -> Result<Vec<Vec<Vec<StatRow>>>> {
         let points: Vec<usize> = (0..self.ship.points.len()).collect();
         let st = ShortTerm::new(
             &self.ship,

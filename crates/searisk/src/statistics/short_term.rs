@@ -5,8 +5,6 @@
 //! m_n = ∫ |ϖ|ⁿ Φ_R² S dω. Short-crested (6.7, 6.8): the heading β becomes ν − μ and the
 //! moments are summed over the discrete spreading directions with their weights.
 
-use std::collections::HashMap;
-
 use crate::error::Result;
 use crate::seakeeping::{Position, Quantity, ResponseId, ResponseModel};
 use crate::ship::Ship;
@@ -14,6 +12,7 @@ use crate::waves::{Spectrum, Spreading};
 
 use super::quadrature::FrequencyGrid;
 
+mod grid;
 mod linearisation;
 
 /// Number of spreading directions used for short-crested seas (docs/decisions.md#d-ws-7).
@@ -115,10 +114,6 @@ impl SeaState {
     }
 }
 
-/// Moments at each distinct direction for each spectral weighting, and those of the mirrored
-/// points: `(out[k], out_mirror[k])`.
-type PerDirection = (Vec<Vec<Moments>>, Vec<Vec<Moments>>);
-
 /// Moments of a set of responses of one ship in one sea state, computed on one frequency grid.
 ///
 /// The spectrum is evaluated once on the grid; each (speed, direction) pass evaluates the
@@ -138,17 +133,6 @@ pub struct ShortTerm {
     slot: Vec<usize>,
     mirror_slot: Vec<usize>,
     directions: Vec<(f64, f64)>,
-}
-
-/// Folds a relative heading [rad] onto [0, π]: responses on the centreline depend on it through
-/// cos β and |sin β| only.
-fn fold(beta: f64) -> f64 {
-    let b = beta.rem_euclid(2.0 * std::f64::consts::PI);
-    if b > std::f64::consts::PI {
-        2.0 * std::f64::consts::PI - b
-    } else {
-        b
-    }
 }
 
 impl ShortTerm {
@@ -322,146 +306,6 @@ impl ShortTerm {
         }
         total
     }
-
-    /// Moments over a grid of speeds × headings: `result[i][j]` for `speeds[i]`, `headings[j]`.
-    ///
-    /// Responses depend on the relative direction only through cos β, so each distinct folded
-    /// direction ν − μ is computed once per speed and the spreading weights combine them
-    /// (exactly the sum [`ShortTerm::moments`] computes). `progress` is called once per
-    /// direction computed. With quadratic roll damping the linearised damping differs per
-    /// heading, so each heading is computed on its own ([`ShortTerm::moments`]).
-    pub fn moments_grid(
-        &self,
-        speeds: &[f64],
-        headings: &[f64],
-        mut progress: impl FnMut(usize, usize),
-    ) -> Vec<Vec<Vec<Moments>>> {
-        if self.needs_roll() && self.model.roll().quadratic_damping() > 0.0 {
-            let total = speeds.len() * headings.len();
-            let mut done = 0;
-            return speeds
-                .iter()
-                .map(|&v| {
-                    headings
-                        .iter()
-                        .map(|&nu| {
-                            let m = self.moments(v, nu);
-                            done += 1;
-                            progress(done, total);
-                            m
-                        })
-                        .collect()
-                })
-                .collect();
-        }
-        let w = [self.spectral_weight.as_slice()];
-        self.moments_grid_multi(&w, speeds, headings, progress)
-            .pop()
-            .unwrap_or_default()
-    }
-
-    /// The spectral weights S(ω_i)·W_i of another spectrum on this grid, for
-    /// [`ShortTerm::moments_grid_multi`].
-    pub fn spectral_weights(&self, spectrum: &crate::waves::Spectrum) -> Vec<f64> {
-        self.grid
-            .omega()
-            .iter()
-            .zip(self.grid.weight())
-            .map(|(&w, &c)| c * spectrum.density(w))
-            .collect()
-    }
-
-    /// As [`ShortTerm::moments_grid`] for several spectra with this sea state's spreading, in
-    /// one pass: `result[k][i][j]` for `weights[k]` ([`ShortTerm::spectral_weights`]). The
-    /// transfer functions are evaluated once for all spectra. The roll is taken as linear: the
-    /// quadratic damping B₂ is not linearised here (each spectrum would need its own
-    /// equivalent damping), so a ship with B₂ > 0 needs one [`ShortTerm`] per sea state.
-    pub fn moments_grid_multi(
-        &self,
-        weights: &[&[f64]],
-        speeds: &[f64],
-        headings: &[f64],
-        mut progress: impl FnMut(usize, usize),
-    ) -> Vec<Vec<Vec<Vec<Moments>>>> {
-        // Side-dependent responses (vertical responses off the centreline) at 360° − β equal
-        // those of the mirrored point at β, so directions are folded onto [0, π] for every
-        // response and the mirrored points are accumulated alongside.
-        let mirror: Vec<usize> = (0..self.responses.len())
-            .filter(|&k| {
-                self.responses[k]
-                    .quantity
-                    .side_dependent(self.positions[k].y)
-            })
-            .collect();
-        let mut mirror_slot = vec![None; self.responses.len()];
-        for (j, &k) in mirror.iter().enumerate() {
-            mirror_slot[k] = Some(j);
-        }
-        let key = |b: f64| (fold(b) * 1e9).round() as i64;
-        let mut unique: Vec<f64> = Vec::new();
-        let mut index: HashMap<i64, usize> = HashMap::new();
-        for &nu in headings {
-            for &(mu, _) in &self.directions {
-                let b = fold(nu - mu);
-                index.entry(key(b)).or_insert_with(|| {
-                    unique.push(b);
-                    unique.len() - 1
-                });
-            }
-        }
-        let total = speeds.len() * unique.len();
-        let mut done = 0;
-        let per_speed: Vec<Vec<PerDirection>> = speeds
-            .iter()
-            .map(|&v| {
-                unique
-                    .iter()
-                    .map(|&b| {
-                        let mut m =
-                            vec![vec![Moments::default(); self.responses.len()]; weights.len()];
-                        let mut mm = vec![vec![Moments::default(); mirror.len()]; weights.len()];
-                        let mut mr: Vec<&mut [Moments]> =
-                            m.iter_mut().map(Vec::as_mut_slice).collect();
-                        let mut mmr: Vec<&mut [Moments]> =
-                            mm.iter_mut().map(Vec::as_mut_slice).collect();
-                        self.accumulate_multi(v, b, 0.0, weights, (&mut mr, &mirror, &mut mmr));
-                        done += 1;
-                        progress(done, total);
-                        (m, mm)
-                    })
-                    .collect()
-            })
-            .collect();
-        (0..weights.len())
-            .map(|kk| {
-                per_speed
-                    .iter()
-                    .map(|per_dir| {
-                        headings
-                            .iter()
-                            .map(|&nu| {
-                                let mut sum = vec![Moments::default(); self.responses.len()];
-                                for &(mu, w) in &self.directions {
-                                    let (d, dm) = &per_dir[index[&key(nu - mu)]];
-                                    let (d, dm) = (&d[kk], &dm[kk]);
-                                    let flipped = (nu - mu).rem_euclid(2.0 * std::f64::consts::PI)
-                                        > std::f64::consts::PI;
-                                    for (k, s) in sum.iter_mut().enumerate() {
-                                        let src = match (flipped, mirror_slot[k]) {
-                                            (true, Some(j)) => &dm[j],
-                                            _ => &d[k],
-                                        };
-                                        s.add_scaled(src, w);
-                                    }
-                                }
-                                sum
-                            })
-                            .collect()
-                    })
-                    .collect()
-            })
-            .collect()
-    }
 }
 
 #[cfg(test)]
@@ -572,6 +416,16 @@ mod tests {
         let speeds = [2.0, 15.0];
         let headings: Vec<f64> = (0..=12).map(|i| f64::to_radians(15.0 * i as f64)).collect();
         let grid = st.moments_grid(&speeds, &headings, |_, _| {});
+        // The parallel passes give the same bits on one thread or several.
+        let on = |n: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .unwrap()
+                .install(|| st.moments_grid(&speeds, &headings, |_, _| {}))
+        };
+        assert_eq!(on(1), grid);
+        assert_eq!(on(3), grid);
         for (i, &v) in speeds.iter().enumerate() {
             for (j, &nu) in headings.iter().enumerate() {
                 let direct = st.moments(v, nu);
@@ -627,17 +481,5 @@ mod tests {
         };
         let l = hd(&SeaState::long_crested(spec));
         assert!((hd(&spec_n(100)) / l - 1.0).abs() < (hd(&spec_n(2)) / l - 1.0).abs());
-    }
-
-    #[test]
-    fn fold_maps_onto_zero_to_pi() {
-        for (b, f) in [
-            (0.1, 0.1),
-            (-0.1, 0.1),
-            (PI + 0.2, PI - 0.2),
-            (2.0 * PI + 0.3, 0.3),
-        ] {
-            assert!((fold(b) - f).abs() < 1e-12);
-        }
     }
 }
