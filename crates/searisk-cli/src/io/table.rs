@@ -91,13 +91,6 @@ impl Cell {
             Cell::Empty => String::new(),
         }
     }
-    /// The CSV form: numbers in the shortest text that reads back to the same `f64`.
-    fn csv_text(&self) -> String {
-        match self {
-            Cell::Num(v) => round_trip_num(*v),
-            c => c.text(),
-        }
-    }
 
     fn json(&self) -> serde_json::Value {
         match self {
@@ -114,12 +107,21 @@ impl Cell {
 /// files carry every digit (a Welch spectrum read back from a 6-digit file differed from
 /// scipy's by 4e-6 of its peak).
 pub fn round_trip_num(v: f64) -> String {
+    let mut s = String::new();
+    push_round_trip_num(&mut s, v);
+    s
+}
+
+/// [`round_trip_num`] appended to `out`.
+fn push_round_trip_num(out: &mut String, v: f64) {
+    use std::fmt::Write;
     let a = v.abs();
-    if a == 0.0 || (1e-4..1e15).contains(&a) {
-        format!("{v}")
+    // Writing to a String cannot fail.
+    let _ = if a == 0.0 || (1e-4..1e15).contains(&a) {
+        write!(out, "{v}")
     } else {
-        format!("{v:e}")
-    }
+        write!(out, "{v:e}")
+    };
 }
 
 /// Numbers to 6 significant digits, without exponent for ordinary magnitudes: for tables that
@@ -172,23 +174,34 @@ impl Table {
         })
     }
 
-    /// Tidy CSV with `#` comment lines first.
+    /// Tidy CSV with `#` comment lines first. Cells go straight into the output (no String
+    /// per cell; numbers through one reused buffer).
     pub fn csv(&self) -> Result<String> {
-        let mut out = String::new();
+        let mut out = Vec::with_capacity(64 * (self.header.len() + self.rows.len() + 1));
         for h in &self.header {
-            out.push_str("# ");
-            out.push_str(&escape_control(h));
-            out.push('\n');
+            out.extend_from_slice(b"# ");
+            out.extend_from_slice(escape_control(h).as_bytes());
+            out.push(b'\n');
         }
-        let mut w = csv::Writer::from_writer(vec![]);
+        let mut w = csv::Writer::from_writer(out);
         w.write_record(&self.columns)?;
+        let mut num = String::new();
         for r in &self.rows {
-            w.write_record(r.iter().map(Cell::csv_text))?;
+            for c in r {
+                match c {
+                    Cell::Text(s) => w.write_field(s)?,
+                    Cell::Num(v) => {
+                        num.clear();
+                        push_round_trip_num(&mut num, *v);
+                        w.write_field(&num)?;
+                    }
+                    Cell::Empty => w.write_field("")?,
+                }
+            }
+            // The end of the record.
+            w.write_record(None::<&[u8]>)?;
         }
-        out.push_str(std::str::from_utf8(
-            &w.into_inner().context("flushing CSV")?,
-        )?);
-        Ok(out)
+        Ok(String::from_utf8(w.into_inner().context("flushing CSV")?)?)
     }
 
     /// JSON: `{"header": [...], "columns": [...], "rows": [{column: value}]}`.
