@@ -155,6 +155,38 @@ fn value(
 pub fn run(a: &AssessArgs) -> Result<String> {
     let cfg = Assessment::from_args(a)?;
     let ship = &cfg.ship;
+    let ship_path = a.ship.as_deref().unwrap_or(std::path::Path::new("."));
+    // The SGISC, broaching and risk lines need nothing from the rest: they are computed beside
+    // it on their own threads (the parallel parts of each share rayon's pool), and errors are
+    // reported in the order a sequential run meets them.
+    let (main, [sgisc, broach, risk]) = std::thread::scope(|sc| {
+        let sgisc = sc.spawn(|| crate::commands::sgisc::assess_lines(ship, ship_path));
+        let broach = sc.spawn(|| crate::commands::broach_map::assess_lines(ship, ship_path));
+        let risk = sc.spawn(|| crate::commands::risk::assess_lines(ship, a.ship.as_deref()));
+        let main = seakeeping(a, &cfg);
+        let lines = [sgisc, broach, risk]
+            .map(|h| h.join().unwrap_or_else(|p| std::panic::resume_unwind(p)));
+        (main, lines)
+    });
+    let (mut out, files) = main?;
+    let lines = [sgisc?, broach?, vec![String::new()], risk?];
+    for line in lines.concat() {
+        out.push_str(&line);
+        out.push('\n');
+    }
+    out.push_str(&format!(
+        "\nwrote {} files to {}/: {}\n",
+        files.len(),
+        a.out.display(),
+        files.join(", ")
+    ));
+    Ok(out)
+}
+
+/// The statistics, transfer functions and operability of `assess`: the text up to the SGISC
+/// lines, and the names of the files written.
+fn seakeeping(a: &AssessArgs, cfg: &Assessment) -> Result<(String, Vec<&'static str>)> {
+    let ship = &cfg.ship;
     let bar = progress::bar(0, "statistics directions");
     let rows = cfg.compute(|done, total| {
         bar.set_length(total as u64);
@@ -404,22 +436,5 @@ pub fn run(a: &AssessArgs) -> Result<String> {
         ));
     }
     out.push('\n');
-    let ship_path = a.ship.as_deref().unwrap_or(std::path::Path::new("."));
-    let lines = [
-        crate::commands::sgisc::assess_lines(ship, ship_path)?,
-        crate::commands::broach_map::assess_lines(ship, ship_path)?,
-        vec![String::new()],
-        crate::commands::risk::assess_lines(ship, a.ship.as_deref())?,
-    ];
-    for line in lines.concat() {
-        out.push_str(&line);
-        out.push('\n');
-    }
-    out.push_str(&format!(
-        "\nwrote {} files to {}/: {}\n",
-        files.len(),
-        a.out.display(),
-        files.map(|f| f.0).join(", ")
-    ));
-    Ok(out)
+    Ok((out, files.map(|f| f.0).to_vec()))
 }
