@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use searisk::criteria::operability::PeriodRule;
+use searisk::criteria::operability::{OperabilityGrid, PeriodRule};
 use searisk::seakeeping::{Quantity, ResponseId, ResponseModel};
 use searisk::statistics::quadrature::DEFAULT_INTERVALS;
 use searisk::statistics::summary::RowKind;
@@ -164,8 +164,7 @@ pub fn run(a: &AssessArgs) -> Result<String> {
         let broach = sc.spawn(|| crate::commands::broach_map::assess_lines(ship, ship_path));
         let risk = sc.spawn(|| crate::commands::risk::assess_lines(ship, a.ship.as_deref()));
         let main = seakeeping(a, &cfg);
-        let lines = [sgisc, broach, risk]
-            .map(|h| h.join().unwrap_or_else(|p| std::panic::resume_unwind(p)));
+        let lines = [sgisc, broach, risk].map(joined);
         (main, lines)
     });
     let (mut out, files) = main?;
@@ -186,6 +185,98 @@ pub fn run(a: &AssessArgs) -> Result<String> {
 /// The statistics, transfer functions and operability of `assess`: the text up to the SGISC
 /// lines, and the names of the files written.
 fn seakeeping(a: &AssessArgs, cfg: &Assessment) -> Result<(String, Vec<&'static str>)> {
+    let ship = &cfg.ship;
+    let fp = focus_point(ship);
+    // The head-sea transfer functions and the operability polar need nothing from the
+    // statistics: computed beside them (errors in the order of a sequential run).
+    let (stats, head, op) = std::thread::scope(|sc| {
+        let head = sc.spawn(|| head_seas(cfg, fp));
+        let op = sc.spawn(|| operability(a, ship));
+        let stats = statistics(cfg, fp);
+        (stats, joined(head), joined(op))
+    });
+    let (rows, summary, long) = stats?;
+    let (rao_csv, rao_svg) = head?;
+    let fpn = fp.map_or("amidships".to_string(), |p| ship.points[p].name.clone());
+    let polar_series: Vec<Series> = rows
+        .iter()
+        .enumerate()
+        .map(|(i, per_speed)| Series {
+            label: format!("{} kn", format_num(cfg.speeds_kn[i])),
+            points: per_speed
+                .iter()
+                .zip(&cfg.headings_deg)
+                .map(|(r, &h)| {
+                    (
+                        h,
+                        value(
+                            r,
+                            RowKind::Response(Quantity::VerticalAcceleration),
+                            fp,
+                            |x| x.std,
+                        )
+                        .unwrap_or(0.0),
+                    )
+                })
+                .collect(),
+        })
+        .collect();
+    let polar_svg = plot::polar(
+        &format!(
+            "{}: RMS vertical acceleration at {fpn} (Hs {} m, Tp {} s, cos^{})",
+            ship.name, a.hs, a.tp, a.spreading_n
+        ),
+        "m/s²",
+        &polar_series,
+    )?;
+
+    let (study, og, op_table, op_polar) = op?;
+
+    // Everything computed: now write, each file atomically.
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("creating output folder {}", a.out.display()))?;
+    let files = [
+        ("summary.csv", summary.csv()?),
+        ("stats.csv", long.csv()?),
+        ("rao_head_seas.csv", rao_csv?),
+        ("rao_head_seas.svg", rao_svg),
+        ("polar_acceleration.svg", polar_svg),
+        ("operability.csv", op_table.csv()?),
+        ("operability_polar.svg", op_polar),
+    ];
+    for (name, text) in &files {
+        write_atomic(&a.out.join(name), text.as_bytes())?;
+    }
+    let mut out = summary.text();
+    out.push_str(&format!(
+        "\noperability ({}, Tp {} s, cos^{}): lowest limiting Hs per speed\n",
+        study.set.name, a.tp, a.spreading_n
+    ));
+    for (i, kn) in cfg.speeds_kn.iter().enumerate() {
+        let (j, l) = og.limits[i]
+            .iter()
+            .enumerate()
+            .min_by(|x, y| x.1.hs.total_cmp(&y.1.hs))
+            .expect("at least one heading"); // invariant: headings include 0 and 180
+        out.push_str(&format!(
+            "  {} kn: {:.2} m at {} deg, limited by {}\n",
+            format_num(*kn),
+            l.hs,
+            format_num(cfg.headings_deg[j]),
+            l.criterion
+                .map_or("nothing", |c| study.set.criteria[c].name.as_str())
+        ));
+    }
+    out.push('\n');
+    Ok((out, files.map(|f| f.0).to_vec()))
+}
+
+/// The statistics grid, its summary table (the designer's view) and the long table of every
+/// statistic: `(rows, summary, long)`.
+fn statistics(
+    cfg: &Assessment,
+    fp: Option<usize>,
+) -> Result<(Vec<Vec<Vec<StatRow>>>, Table, Table)> {
     let ship = &cfg.ship;
     let bar = progress::bar(0, "statistics directions");
     let rows = cfg.compute(|done, total| {
@@ -216,7 +307,6 @@ fn seakeeping(a: &AssessArgs, cfg: &Assessment) -> Result<(String, Vec<&'static 
 
     // Summary: the designer's view.
     let cog = ship.point_index("CoG").ok();
-    let fp = focus_point(ship);
     let mut scols: Vec<String> = [
         "speed_kn",
         "heading_deg",
@@ -291,6 +381,12 @@ fn seakeeping(a: &AssessArgs, cfg: &Assessment) -> Result<(String, Vec<&'static 
         }
     }
 
+    Ok((rows, summary, long))
+}
+
+/// The head-sea RAO table at each speed (as `rao_head_seas.csv`) and its plots.
+fn head_seas(cfg: &Assessment, fp: Option<usize>) -> Result<(Result<String>, String)> {
+    let ship = &cfg.ship;
     // Head-sea RAOs at each speed, and the plots.
     let model = ResponseModel::new(ship);
     let omegas: Vec<f64> = (0..=160).map(|i| 0.1 + i as f64 * 0.0225).collect();
@@ -352,39 +448,12 @@ fn seakeeping(a: &AssessArgs, cfg: &Assessment) -> Result<(String, Vec<&'static 
         &panels,
         2,
     )?;
-    let polar_series: Vec<Series> = rows
-        .iter()
-        .enumerate()
-        .map(|(i, per_speed)| Series {
-            label: format!("{} kn", format_num(cfg.speeds_kn[i])),
-            points: per_speed
-                .iter()
-                .zip(&cfg.headings_deg)
-                .map(|(r, &h)| {
-                    (
-                        h,
-                        value(
-                            r,
-                            RowKind::Response(Quantity::VerticalAcceleration),
-                            fp,
-                            |x| x.std,
-                        )
-                        .unwrap_or(0.0),
-                    )
-                })
-                .collect(),
-        })
-        .collect();
-    let polar_svg = plot::polar(
-        &format!(
-            "{}: RMS vertical acceleration at {fpn} (Hs {} m, Tp {} s, cos^{})",
-            ship.name, a.hs, a.tp, a.spreading_n
-        ),
-        "m/s²",
-        &polar_series,
-    )?;
+    Ok((rao.csv(), rao_svg))
+}
 
-    // Operability polar for the criteria set, in the same sea shape (Tp, γ, spreading).
+/// The operability polar for the criteria set, in the same sea shape (T_p, γ, spreading): the
+/// study, its grid, `operability.csv` and the polar SVG.
+fn operability(a: &AssessArgs, ship: &Ship) -> Result<(Study, OperabilityGrid, Table, String)> {
     let set = inputs::criteria_set(&a.set, ship.lpp)?;
     let study = Study::new(
         ship.clone(),
@@ -396,45 +465,14 @@ fn seakeeping(a: &AssessArgs, cfg: &Assessment) -> Result<(String, Vec<&'static 
         &a.speeds_kn,
         a.heading_step_deg,
     )?;
-    let og = study.compute()?;
+    let og = study.compute_quietly()?;
     let op_table = study.table(&og);
     let op_polar = study.polars(&og)?.swap_remove(0);
 
-    // Everything computed: now write, each file atomically.
-    std::fs::create_dir_all(&a.out)
-        .with_context(|| format!("creating output folder {}", a.out.display()))?;
-    let files = [
-        ("summary.csv", summary.csv()?),
-        ("stats.csv", long.csv()?),
-        ("rao_head_seas.csv", rao.csv()?),
-        ("rao_head_seas.svg", rao_svg),
-        ("polar_acceleration.svg", polar_svg),
-        ("operability.csv", op_table.csv()?),
-        ("operability_polar.svg", op_polar.1),
-    ];
-    for (name, text) in &files {
-        write_atomic(&a.out.join(name), text.as_bytes())?;
-    }
-    let mut out = summary.text();
-    out.push_str(&format!(
-        "\noperability ({}, Tp {} s, cos^{}): lowest limiting Hs per speed\n",
-        study.set.name, a.tp, a.spreading_n
-    ));
-    for (i, kn) in cfg.speeds_kn.iter().enumerate() {
-        let (j, l) = og.limits[i]
-            .iter()
-            .enumerate()
-            .min_by(|x, y| x.1.hs.total_cmp(&y.1.hs))
-            .expect("at least one heading"); // invariant: headings include 0 and 180
-        out.push_str(&format!(
-            "  {} kn: {:.2} m at {} deg, limited by {}\n",
-            format_num(*kn),
-            l.hs,
-            format_num(cfg.headings_deg[j]),
-            l.criterion
-                .map_or("nothing", |c| study.set.criteria[c].name.as_str())
-        ));
-    }
-    out.push('\n');
-    Ok((out, files.map(|f| f.0).to_vec()))
+    Ok((study, og, op_table, op_polar.1))
+}
+
+/// The result of a scoped thread, its panic passed on.
+fn joined<T>(h: std::thread::ScopedJoinHandle<'_, T>) -> T {
+    h.join().unwrap_or_else(|p| std::panic::resume_unwind(p))
 }

@@ -157,6 +157,19 @@ impl Study {
         Ok(g)
     }
 
+    /// Computes the grid without a progress bar (for `assess`, where it runs beside the
+    /// statistics and their bar).
+    pub fn compute_quietly(&self) -> Result<OperabilityGrid> {
+        Ok(operability_grid(
+            &self.ship,
+            &self.set,
+            &self.sea,
+            &self.speeds,
+            &self.headings(),
+            |_, _| {},
+        )?)
+    }
+
     /// Header lines.
     pub fn header(&self) -> Vec<String> {
         let period = match self.sea.period {
