@@ -156,18 +156,26 @@ pub fn run(a: &AssessArgs) -> Result<String> {
     let cfg = Assessment::from_args(a)?;
     let ship = &cfg.ship;
     let ship_path = a.ship.as_deref().unwrap_or(std::path::Path::new("."));
-    // The SGISC, broaching and risk lines need nothing from the rest: they are computed beside
-    // it on their own threads (the parallel parts of each share rayon's pool), and errors are
-    // reported in the order a sequential run meets them.
-    let (main, [sgisc, broach, risk]) = std::thread::scope(|sc| {
-        let sgisc = sc.spawn(|| crate::commands::sgisc::assess_lines(ship, ship_path));
-        let broach = sc.spawn(|| crate::commands::broach_map::assess_lines(ship, ship_path));
-        let risk = sc.spawn(|| crate::commands::risk::assess_lines(ship, a.ship.as_deref()));
+    // The SGISC, broaching and risk lines share one hull, and need nothing from the rest: they
+    // are computed beside it on their own threads (the parallel parts of each share rayon's
+    // pool), and errors are reported in the order a sequential run meets them (the hull's
+    // first: each set of lines loaded it before anything else could fail).
+    let hull = crate::commands::broach_map::assess_hull(ship, ship_path);
+    let (main, lines) = std::thread::scope(|sc| {
+        let lines = hull.as_ref().ok().map(|h| {
+            let h = h.as_ref();
+            [
+                sc.spawn(move || crate::commands::sgisc::assess_lines(ship, h)),
+                sc.spawn(move || crate::commands::broach_map::assess_lines(ship, h)),
+                sc.spawn(move || crate::commands::risk::assess_lines(ship, h)),
+            ]
+        });
         let main = seakeeping(a, &cfg);
-        let lines = [sgisc, broach, risk].map(joined);
-        (main, lines)
+        (main, lines.map(|l| l.map(joined)))
     });
     let (mut out, files) = main?;
+    hull?;
+    let [sgisc, broach, risk] = lines.expect("the lines run when the hull loads"); // invariant: hull is Ok here
     let lines = [sgisc?, broach?, vec![String::new()], risk?];
     for line in lines.concat() {
         out.push_str(&line);

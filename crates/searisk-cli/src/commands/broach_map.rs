@@ -11,6 +11,7 @@ use searisk::broaching::events::Zone;
 use searisk::broaching::four_dof::{Outcome, RunOptions, Vessel};
 use searisk::broaching::surf_riding::{melnikov_threshold, surge_force_amplitude};
 use searisk::error::require_in;
+use searisk::hull::Hull;
 use searisk::ship::Ship;
 
 use crate::commands::broach::{coefficient_note, load, wave, Loaded, ModelArgs};
@@ -230,13 +231,13 @@ fn map_svg(
 /// The broaching lines of `searisk assess`: the 4-DOF model in a regular wave of λ/L = 1.5 and
 /// H/λ = 1/20 at 10°, 20° and 30° from dead astern, on a Fn grid of 0.05 from 0.2 up to the
 /// first broaching (or capsize), and at the service speed. Nothing when the ship has no [hull]
-/// or [propulsion] (the SGISC lines say so).
-pub fn assess_lines(ship: &Ship, ship_path: &std::path::Path) -> Result<Vec<String>> {
-    if ship.hull.is_none() || ship.propulsion.is_none() {
+/// or [propulsion] (the SGISC lines say so): `hull` is the ship's hull when it has both
+/// ([`assess_hull`]).
+pub fn assess_lines(ship: &Ship, hull: Option<&Hull>) -> Result<Vec<String>> {
+    let Some(hull) = hull else {
         return Ok(Vec::new());
-    }
-    let hull = crate::commands::hull::load_hull(ship, ship_path)?;
-    let vessel = Vessel::new(ship, &hull)?;
+    };
+    let vessel = Vessel::new(ship, hull)?;
     let (r, s) = (1.5, 1.0 / 20.0);
     let service = ship.service_speed.map(|v| ship.froude(v));
     let froudes: Vec<f64> = (0..=10).map(|i| 0.2 + 0.05 * i as f64).collect();
@@ -280,4 +281,13 @@ pub fn assess_lines(ship: &Ship, ship_path: &std::path::Path) -> Result<Vec<Stri
             }
         ),
     ])
+}
+
+/// The hull of the `assess` lines (SGISC, broaching, risk), loaded once: `None` when the ship
+/// has no [hull] or no [propulsion] (the lines then need none).
+pub fn assess_hull(ship: &Ship, ship_path: &std::path::Path) -> Result<Option<Hull>> {
+    match (&ship.hull, &ship.propulsion) {
+        (Some(_), Some(_)) => Ok(Some(crate::commands::hull::load_hull(ship, ship_path)?)),
+        _ => Ok(None),
+    }
 }

@@ -7,6 +7,7 @@ use anyhow::{Context, Result};
 use clap::Args;
 use searisk::broaching::four_dof::Vessel;
 use searisk::broaching::sgisc::LocalWaveWeights;
+use searisk::hull::Hull;
 use searisk::risk::assessment::{assess, RiskReport};
 use searisk::risk::bending::iacs_wave_moment;
 use searisk::risk::longterm::{
@@ -98,11 +99,27 @@ pub fn evaluate_with(
             ship_path.unwrap_or(Path::new(".")),
         )?),
     };
-    let fn_cr = match &hull {
+    evaluate_on(ship, &set, hull.as_ref(), profile, weights)
+}
+
+/// As [`evaluate_with`], with the criteria set resolved and the hull loaded (needed for the
+/// loss-of-control events when the ship has [propulsion]).
+fn evaluate_on(
+    ship: &Ship,
+    set: &searisk::criteria::sets::CriteriaSet,
+    hull: Option<&Hull>,
+    profile: &Profile,
+    weights: Option<&LocalWaveWeights>,
+) -> Result<(LongTerm, RiskReport, f64)> {
+    let hull = match profile.loss_of_control {
+        LossOfControl::Off => None,
+        _ => hull.filter(|_| ship.propulsion.is_some()),
+    };
+    let fn_cr = match hull {
         Some(h) => surf_riding_grid(ship, h)?,
         None => None,
     };
-    let vessel = match (&hull, profile.loss_of_control) {
+    let vessel = match (hull, profile.loss_of_control) {
         (Some(h), LossOfControl::FourDof) => Some(Vessel::new(ship, h)?),
         _ => None,
     };
@@ -126,18 +143,20 @@ pub fn evaluate_with(
         vessel: vessel.as_ref(),
         weights,
     };
-    let lt = long_term(ship, &set, &profile.legs, &profile.policy, &opts, &models)?;
+    let lt = long_term(ship, set, &profile.legs, &profile.policy, &opts, &models)?;
     let report = assess(ship, profile, &lt)?;
     Ok((lt, report, vbm_limit))
 }
 
 /// The risk lines of `searisk assess`: the ship on the example Irish Sea profile, with the
 /// loss-of-control events from the surf-riding sum only (the 4-DOF broaching events take a few
-/// seconds more: `searisk risk --profile profiles/irish-sea.toml`).
-pub fn assess_lines(ship: &Ship, ship_path: Option<&Path>) -> Result<Vec<String>> {
+/// seconds more: `searisk risk --profile profiles/irish-sea.toml`). `hull`: see
+/// [`crate::commands::broach_map::assess_hull`].
+pub fn assess_lines(ship: &Ship, hull: Option<&Hull>) -> Result<Vec<String>> {
     let mut profile = load_profile(IRISH_SEA_TOML, Path::new("profiles"))?;
     profile.loss_of_control = LossOfControl::SurfRiding;
-    let (lt, report, vbm_limit) = evaluate(ship, ship_path, &profile)?;
+    let set = crate::inputs::criteria_set(&profile.criteria, ship.lpp)?;
+    let (lt, report, vbm_limit) = evaluate_on(ship, &set, hull, &profile, None)?;
     let mut v = vec![format!(
         "risk on the example profile ({}, {} h/year; broaching events: searisk risk --profile profiles/irish-sea.toml):",
         profile.name, lt.hours_per_year

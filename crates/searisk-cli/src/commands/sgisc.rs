@@ -171,8 +171,12 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
 }
 
 /// Lines for `assess`: Level 1 at the service speed and the Melnikov critical speeds in waves
-/// of steepness 1/20 over λ/L = 1…3, when the ship has a hull and a surge model.
-pub fn assess_lines(ship: &searisk::Ship, ship_path: &std::path::Path) -> Result<Vec<String>> {
+/// of steepness 1/20 over λ/L = 1…3, when the ship has a hull and a surge model (`hull`: see
+/// [`crate::commands::broach_map::assess_hull`]).
+pub fn assess_lines(
+    ship: &searisk::Ship,
+    hull: Option<&searisk::hull::Hull>,
+) -> Result<Vec<String>> {
     let mut lines =
         vec!["surf-riding/broaching (IMO SGISC, docs/dynamic-stability.md):".to_string()];
     let Some(v) = ship.service_speed else {
@@ -189,15 +193,14 @@ pub fn assess_lines(ship: &searisk::Ship, ship_path: &std::path::Path) -> Result
             "not vulnerable"
         }
     ));
-    let (Some(model), Some(_)) = (&ship.propulsion, &ship.hull) else {
+    let (Some(model), Some(hull)) = (&ship.propulsion, hull) else {
         lines.push("  Level 2 needs [hull] and [propulsion] in the ship file".into());
         return Ok(lines);
     };
-    let hull = crate::commands::hull::load_hull(ship, ship_path)?;
     let mut parts = Vec::new();
     for r in [1.0, 1.5, 2.0, 3.0] {
         let lambda = r * ship.lpp;
-        let f = surge_force_amplitude(&hull, ship.rho, ship.g, lambda, lambda / 20.0)?;
+        let f = surge_force_amplitude(hull, ship.rho, ship.g, lambda, lambda / 20.0)?;
         let c = melnikov_threshold(model, f, lambda, ship.lpp, ship.g)?;
         parts.push(format!(
             "lambda/L {r}: {:.1} kn (Fn {:.3})",
