@@ -5,11 +5,14 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use searisk::criteria::operability::{OperabilityGrid, PeriodRule};
+use searisk::criteria::check::Plan;
+use searisk::criteria::operability::{
+    operability_grid_from_unit_moments, OperabilityGrid, PeriodRule,
+};
 use searisk::seakeeping::{Quantity, ResponseId, ResponseModel};
 use searisk::statistics::quadrature::DEFAULT_INTERVALS;
 use searisk::statistics::summary::RowKind;
-use searisk::statistics::{summarize, FrequencyGrid, SeaState, ShortTerm, StatRow};
+use searisk::statistics::{summarize, FrequencyGrid, Moments, SeaState, ShortTerm, StatRow};
 use searisk::waves::spectrum::Period;
 use searisk::waves::{Spectrum, Spreading};
 use searisk::Ship;
@@ -110,25 +113,73 @@ impl Assessment {
         &self,
         progress: impl Fn(usize, usize) + Sync,
     ) -> Result<Vec<Vec<Vec<StatRow>>>> {
+        Ok(self.compute_sharing(None, progress)?.0)
+    }
+
+    /// As [`Assessment::compute`], and with `unit = (responses, sea)` also the moments of
+    /// `responses` in `sea` (at H_s = 1 m, say) from the same transfer-function pass:
+    /// `[i][j][k]` for speed i, heading j and response k. They come when the roll damping is
+    /// linear and `sea` has this sea's spreading (else `None`: the caller computes them). Each
+    /// response and spectrum is summed on its own, so both are the same to the bit as from
+    /// separate passes.
+    pub fn compute_sharing(
+        &self,
+        unit: Option<(&[ResponseId], &SeaState)>,
+        progress: impl Fn(usize, usize) + Sync,
+    ) -> Result<(Vec<Vec<Vec<StatRow>>>, Option<Vec<Vec<Vec<Moments>>>>)> {
         let points: Vec<usize> = (0..self.ship.points.len()).collect();
-        let st = ShortTerm::new(
-            &self.ship,
-            &self.sea,
-            self.grid.clone(),
-            ResponseId::standard_set(&points),
-        )?;
+        let standard = ResponseId::standard_set(&points);
+        let unit = unit.filter(|(_, sea)| {
+            self.ship.roll.quadratic_damping == 0.0
+                && sea.direction_weights() == self.sea.direction_weights()
+        });
+        let mut responses = standard.clone();
+        for r in unit.iter().flat_map(|u| u.0) {
+            if !responses.contains(r) {
+                responses.push(*r);
+            }
+        }
+        let st = ShortTerm::new(&self.ship, &self.sea, self.grid.clone(), responses)?;
         let headings: Vec<f64> = self.headings_deg.iter().map(|d| d.to_radians()).collect();
-        let m = st.moments_grid(&self.speeds, &headings, progress);
+        let (m, unit_moments) = match unit {
+            None => (st.moments_grid(&self.speeds, &headings, progress), None),
+            Some((wanted, sea)) => {
+                let w = [
+                    st.spectral_weights(&self.sea.spectrum),
+                    st.spectral_weights(&sea.spectrum),
+                ];
+                let refs = [w[0].as_slice(), w[1].as_slice()];
+                let mut g = st.moments_grid_multi(&refs, &self.speeds, &headings, progress);
+                let slots: Vec<usize> = wanted
+                    .iter()
+                    .map(|r| st.responses().iter().position(|q| q == r).unwrap_or(0))
+                    .collect();
+                let pick = |cells: Vec<Vec<Vec<Moments>>>, slots: &[usize]| {
+                    cells
+                        .into_iter()
+                        .map(|row| {
+                            row.into_iter()
+                                .map(|m| slots.iter().map(|&k| m[k]).collect())
+                                .collect()
+                        })
+                        .collect::<Vec<Vec<Vec<Moments>>>>()
+                };
+                let unit_g = g.pop().unwrap_or_default();
+                let stats_g = g.pop().unwrap_or_default();
+                let first: Vec<usize> = (0..standard.len()).collect();
+                (pick(stats_g, &first), Some(pick(unit_g, &slots)))
+            }
+        };
         let rows = m
             .iter()
             .map(|per_speed| {
                 per_speed
                     .iter()
-                    .map(|mm| summarize(&self.ship, st.responses(), mm, self.exposure))
+                    .map(|mm| summarize(&self.ship, &standard, mm, self.exposure))
                     .collect::<searisk::Result<Vec<_>>>()
             })
             .collect::<searisk::Result<Vec<_>>>()?;
-        Ok(rows)
+        Ok((rows, unit_moments))
     }
 }
 
@@ -195,15 +246,27 @@ pub fn run(a: &AssessArgs) -> Result<String> {
 fn seakeeping(a: &AssessArgs, cfg: &Assessment) -> Result<(String, Vec<&'static str>)> {
     let ship = &cfg.ship;
     let fp = focus_point(ship);
-    // The head-sea transfer functions and the operability polar need nothing from the
-    // statistics: computed beside them (errors in the order of a sequential run).
-    let (stats, head, op) = std::thread::scope(|sc| {
-        let head = sc.spawn(|| head_seas(cfg, fp));
-        let op = sc.spawn(|| operability(a, ship));
-        let stats = statistics(cfg, fp);
-        (stats, joined(head), joined(op))
+    // The operability study's moments at H_s = 1 m come from the statistics' transfer-function
+    // pass when they can (same grid, speeds, headings and spreading, linear roll damping: see
+    // Assessment::compute_sharing); the head-sea transfer functions are computed beside it.
+    // Errors are reported in the order of a sequential run.
+    let study = operability_study(a, ship);
+    let unit_sea = study.as_ref().ok().and_then(|st| {
+        let same = st.speeds == cfg.speeds
+            && st.headings_deg == cfg.headings_deg
+            && st.sea.grid == cfg.grid;
+        let plan = Plan::new(&st.set, ship).ok().filter(|_| same)?;
+        Some((
+            plan.responses().to_vec(),
+            st.sea.sea_state(1.0, ship.g).ok()?,
+        ))
     });
-    let (rows, summary, long) = stats?;
+    let unit = unit_sea.as_ref().map(|(r, sea)| (r.as_slice(), sea));
+    let (stats, head) = std::thread::scope(|sc| {
+        let head = sc.spawn(|| head_seas(cfg, fp));
+        (statistics(cfg, fp, unit), joined(head))
+    });
+    let (rows, summary, long, unit_moments) = stats?;
     let (rao_csv, rao_svg) = head?;
     let fpn = fp.map_or("amidships".to_string(), |p| ship.points[p].name.clone());
     let polar_series: Vec<Series> = rows
@@ -238,7 +301,8 @@ fn seakeeping(a: &AssessArgs, cfg: &Assessment) -> Result<(String, Vec<&'static 
         &polar_series,
     )?;
 
-    let (study, og, op_table, op_polar) = op?;
+    let study = study?;
+    let (og, op_table, op_polar) = operability(&study, unit_moments)?;
 
     // Everything computed: now write, each file atomically.
     std::fs::create_dir_all(&a.out)
@@ -279,15 +343,26 @@ fn seakeeping(a: &AssessArgs, cfg: &Assessment) -> Result<(String, Vec<&'static 
     Ok((out, files.map(|f| f.0).to_vec()))
 }
 
+/// The statistics grid, its summary table, the long table and the shared unit moments of
+/// [`Assessment::compute_sharing`].
+type StatsTables = (
+    Vec<Vec<Vec<StatRow>>>,
+    Table,
+    Table,
+    Option<Vec<Vec<Vec<Moments>>>>,
+);
+
 /// The statistics grid, its summary table (the designer's view) and the long table of every
-/// statistic: `(rows, summary, long)`.
+/// statistic: `(rows, summary, long, unit moments)`, with `unit` as in
+/// [`Assessment::compute_sharing`].
 fn statistics(
     cfg: &Assessment,
     fp: Option<usize>,
-) -> Result<(Vec<Vec<Vec<StatRow>>>, Table, Table)> {
+    unit: Option<(&[ResponseId], &SeaState)>,
+) -> Result<StatsTables> {
     let ship = &cfg.ship;
     let bar = progress::bar(0, "statistics directions");
-    let rows = cfg.compute(|done, total| {
+    let (rows, unit_moments) = cfg.compute_sharing(unit, |done, total| {
         bar.set_length(total as u64);
         bar.set_position(done as u64);
     })?;
@@ -389,7 +464,7 @@ fn statistics(
         }
     }
 
-    Ok((rows, summary, long))
+    Ok((rows, summary, long, unit_moments))
 }
 
 /// The head-sea RAO table at each speed (as `rao_head_seas.csv`) and its plots.
@@ -459,11 +534,10 @@ fn head_seas(cfg: &Assessment, fp: Option<usize>) -> Result<(Result<String>, Str
     Ok((rao.csv(), rao_svg))
 }
 
-/// The operability polar for the criteria set, in the same sea shape (T_p, γ, spreading): the
-/// study, its grid, `operability.csv` and the polar SVG.
-fn operability(a: &AssessArgs, ship: &Ship) -> Result<(Study, OperabilityGrid, Table, String)> {
+/// The operability study for the criteria set, in the same sea shape (T_p, γ, spreading).
+fn operability_study(a: &AssessArgs, ship: &Ship) -> Result<Study> {
     let set = inputs::criteria_set(&a.set, ship.lpp)?;
-    let study = Study::new(
+    Study::new(
         ship.clone(),
         set,
         PeriodRule::PeakPeriod(a.tp),
@@ -472,12 +546,30 @@ fn operability(a: &AssessArgs, ship: &Ship) -> Result<(Study, OperabilityGrid, T
         &a.omega_range,
         &a.speeds_kn,
         a.heading_step_deg,
-    )?;
-    let og = study.compute_quietly()?;
+    )
+}
+
+/// The operability grid (from the shared unit moments when there are some), `operability.csv`
+/// and the polar SVG.
+fn operability(
+    study: &Study,
+    unit: Option<Vec<Vec<Vec<Moments>>>>,
+) -> Result<(OperabilityGrid, Table, String)> {
+    let og = match unit {
+        Some(u) => operability_grid_from_unit_moments(
+            &study.ship,
+            &study.set,
+            &study.sea,
+            &study.speeds,
+            &study.headings(),
+            u,
+            |_, _| {},
+        )?,
+        None => study.compute_quietly()?,
+    };
     let op_table = study.table(&og);
     let op_polar = study.polars(&og)?.swap_remove(0);
-
-    Ok((study, og, op_table, op_polar.1))
+    Ok((og, op_table, op_polar.1))
 }
 
 /// The result of a scoped thread, its panic passed on.

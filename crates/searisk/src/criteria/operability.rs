@@ -13,6 +13,7 @@ use super::check::{CheckResult, Plan};
 use super::sets::CriteriaSet;
 use crate::error::{require_in, Result};
 use crate::ship::Ship;
+use crate::statistics::short_term::Moments;
 use crate::statistics::{FrequencyGrid, SeaState, ShortTerm};
 use crate::waves::periods::dnv_tz_over_tp;
 use crate::waves::spectrum::Period;
@@ -144,11 +145,46 @@ pub fn operability_grid(
     headings: &[f64],
     progress: impl FnMut(usize, usize),
 ) -> Result<OperabilityGrid> {
-    grid_of_limits(ship, set, sea, speeds, headings, true, progress)
+    grid_of_limits(ship, set, sea, speeds, headings, true, None, progress)
+}
+
+/// As [`operability_grid`] for a linear sea model ([`SeaModel::is_linear`]), from the moments
+/// at H_s = 1 m computed by the caller: `unit[i][j]` for speed i and heading j, one per
+/// response of the set's [`Plan::responses`], in the sea model's spectrum shape, spreading and
+/// grid (so that one transfer-function pass can serve other statistics as well). The result is
+/// the one [`operability_grid`] computes from the same moments.
+pub fn operability_grid_from_unit_moments(
+    ship: &Ship,
+    set: &CriteriaSet,
+    sea: &SeaModel,
+    speeds: &[f64],
+    headings: &[f64],
+    unit: Vec<Vec<Vec<Moments>>>,
+    progress: impl FnMut(usize, usize),
+) -> Result<OperabilityGrid> {
+    let plan = Plan::new(set, ship)?;
+    let fits = sea.is_linear(ship)
+        && unit.len() == speeds.len()
+        && unit.iter().all(|per_speed| {
+            per_speed.len() == headings.len()
+                && per_speed.iter().all(|m| m.len() == plan.responses().len())
+        });
+    if !fits {
+        return Err(crate::Error::Inconsistent(format!(
+            "unit moments for {} speeds: the operability grid needs a linear sea model and {} \
+             speeds × {} headings × {} responses",
+            unit.len(),
+            speeds.len(),
+            headings.len(),
+            plan.responses().len()
+        )));
+    }
+    grid_of_limits(ship, set, sea, speeds, headings, true, Some(unit), progress)
 }
 
 /// The grid, with the single-criterion limits only when `per_criterion_limits` (otherwise
-/// `per_criterion` is empty).
+/// `per_criterion` is empty), from the given unit-H_s moments or (linear sea model) its own.
+#[allow(clippy::too_many_arguments)]
 fn grid_of_limits(
     ship: &Ship,
     set: &CriteriaSet,
@@ -156,6 +192,7 @@ fn grid_of_limits(
     speeds: &[f64],
     headings: &[f64],
     per_criterion_limits: bool,
+    unit: Option<Vec<Vec<Vec<Moments>>>>,
     mut progress: impl FnMut(usize, usize),
 ) -> Result<OperabilityGrid> {
     let plan = Plan::new(set, ship)?;
@@ -167,7 +204,9 @@ fn grid_of_limits(
     let total = speeds.len() * headings.len();
     let mut limits = vec![Vec::with_capacity(headings.len()); speeds.len()];
     let mut per_criterion = vec![vec![Vec::with_capacity(headings.len()); speeds.len()]; ncrit];
-    let unit_grid = if sea.is_linear(ship) {
+    let unit_grid = if unit.is_some() {
+        unit
+    } else if sea.is_linear(ship) {
         let st = ShortTerm::new(
             ship,
             &sea.sea_state(1.0, ship.g)?,
@@ -297,7 +336,7 @@ pub fn percentage_operability(
             grid: grid.clone(),
         };
         // Only the set's limits are needed here, not each criterion's.
-        let g = grid_of_limits(ship, set, &sea, speeds, headings, false, |_, _| {})?;
+        let g = grid_of_limits(ship, set, &sea, speeds, headings, false, None, |_, _| {})?;
         for (i, r) in result.iter_mut().enumerate() {
             for (j, &w) in heading_weights.iter().enumerate() {
                 let lim = g.limits[i][j].hs;
