@@ -81,13 +81,42 @@ pub fn clip_below(p: &[(f64, f64)], phi: f64, h: f64) -> Vec<(f64, f64)> {
 /// [`polygon_moments`] in one pass and without allocating. The clipped vertices and the
 /// shoelace sums are the same operations in the same order, so the result is the same to the
 /// bit; without `moments`, `sy` and `sz` are 0 (the draught search needs the area only).
-pub fn clipped_moments(p: &[(f64, f64)], (s, c): (f64, f64), h: f64, moments: bool) -> AreaMoments {
+pub fn clipped_moments(p: &[(f64, f64)], sc: (f64, f64), h: f64, moments: bool) -> AreaMoments {
+    if moments {
+        clip_integrate::<true, false>(p, sc, h).0
+    } else {
+        clip_integrate::<false, false>(p, sc, h).0
+    }
+}
+
+/// Area of the part of polygon `p` below the water line ζ = h at heel φ (given as
+/// `(sin φ, cos φ)`), and the water line's chord b = dA/dh: the length of the line ζ = h
+/// inside the polygon (the sum of the signed earth-horizontal coordinates
+/// η = y cos φ − z sin φ of the crossings, exact for any simple polygon).
+pub fn clipped_area_chord(p: &[(f64, f64)], sc: (f64, f64), h: f64) -> (f64, f64) {
+    let (m, b) = clip_integrate::<false, true>(p, sc, h);
+    (m.area, b)
+}
+
+/// [`clipped_moments`] with the moments and [`clipped_area_chord`]'s chord, in one pass.
+pub fn clipped_moments_chord(p: &[(f64, f64)], sc: (f64, f64), h: f64) -> (AreaMoments, f64) {
+    clip_integrate::<true, true>(p, sc, h)
+}
+
+/// The clip-and-integrate pass behind [`clipped_moments`], [`clipped_area_chord`] and
+/// [`clipped_moments_chord`]: the area always (the same sums in every variant), the moments
+/// with `MOMENTS`, the chord with `CHORD`.
+fn clip_integrate<const MOMENTS: bool, const CHORD: bool>(
+    p: &[(f64, f64)],
+    (s, c): (f64, f64),
+    h: f64,
+) -> (AreaMoments, f64) {
     let n = p.len();
     if n == 0 {
-        return AreaMoments::default();
+        return (AreaMoments::default(), 0.0);
     }
     let zeta = |q: (f64, f64)| q.1 * c + q.0 * s - h;
-    let (mut a, mut sy, mut sz) = (0.0, 0.0, 0.0);
+    let (mut a, mut sy, mut sz, mut chord) = (0.0, 0.0, 0.0, 0.0);
     let mut count = 0usize;
     let (mut first, mut prev) = ((0.0, 0.0), (0.0, 0.0));
     // One shoelace term per edge of the clipped polygon, as the vertices come.
@@ -97,7 +126,7 @@ pub fn clipped_moments(p: &[(f64, f64)], (s, c): (f64, f64), h: f64, moments: bo
         } else {
             let cr = prev.0 * q.1 - q.0 * prev.1;
             a += cr;
-            if moments {
+            if MOMENTS {
                 sy += (prev.0 + q.0) * cr;
                 sz += (prev.1 + q.1) * cr;
             }
@@ -114,71 +143,32 @@ pub fn clipped_moments(p: &[(f64, f64)], (s, c): (f64, f64), h: f64, moments: bo
         }
         if (da < 0.0) != (db < 0.0) {
             let t = da / (da - db);
-            push((pa.0 + t * (pb.0 - pa.0), pa.1 + t * (pb.1 - pa.1)));
-        }
-        da = db;
-    }
-    if count < 3 {
-        return AreaMoments::default();
-    }
-    // The closing edge, last vertex back to the first.
-    let cr = prev.0 * first.1 - first.0 * prev.1;
-    a += cr;
-    if moments {
-        sy += (prev.0 + first.0) * cr;
-        sz += (prev.1 + first.1) * cr;
-    }
-    let sg = a.signum();
-    AreaMoments {
-        area: 0.5 * a * sg,
-        sy: sy / 6.0 * sg,
-        sz: sz / 6.0 * sg,
-    }
-}
-
-/// Area of the part of polygon `p` below the water line ζ = h at heel φ (given as
-/// `(sin φ, cos φ)`), and the water line's chord b = dA/dh: the length of the line ζ = h
-/// inside the polygon (the sum of the signed earth-horizontal coordinates
-/// η = y cos φ − z sin φ of the crossings, exact for any simple polygon).
-pub fn clipped_area_chord(p: &[(f64, f64)], (s, c): (f64, f64), h: f64) -> (f64, f64) {
-    let n = p.len();
-    if n == 0 {
-        return (0.0, 0.0);
-    }
-    let zeta = |q: (f64, f64)| q.1 * c + q.0 * s - h;
-    let (mut a, mut chord) = (0.0, 0.0);
-    let mut count = 0usize;
-    let (mut first, mut prev) = ((0.0, 0.0), (0.0, 0.0));
-    let mut push = |q: (f64, f64)| {
-        if count == 0 {
-            first = q;
-        } else {
-            a += prev.0 * q.1 - q.0 * prev.1;
-        }
-        prev = q;
-        count += 1;
-    };
-    let mut da = zeta(p[0]);
-    for i in 0..n {
-        let (pa, pb) = (p[i], p[(i + 1) % n]);
-        let db = zeta(pb);
-        if da < 0.0 {
-            push(pa);
-        }
-        if (da < 0.0) != (db < 0.0) {
-            let t = da / (da - db);
             let q = (pa.0 + t * (pb.0 - pa.0), pa.1 + t * (pb.1 - pa.1));
-            let eta = q.0 * c - q.1 * s;
-            chord += if da < 0.0 { eta } else { -eta };
+            if CHORD {
+                let eta = q.0 * c - q.1 * s;
+                chord += if da < 0.0 { eta } else { -eta };
+            }
             push(q);
         }
         da = db;
     }
     if count < 3 {
-        return (0.0, chord.abs());
+        return (AreaMoments::default(), chord.abs());
     }
-    a += prev.0 * first.1 - first.0 * prev.1;
-    (0.5 * a.abs(), chord.abs())
+    // The closing edge, last vertex back to the first.
+    let cr = prev.0 * first.1 - first.0 * prev.1;
+    a += cr;
+    if MOMENTS {
+        sy += (prev.0 + first.0) * cr;
+        sz += (prev.1 + first.1) * cr;
+    }
+    let sg = a.signum();
+    let m = AreaMoments {
+        area: 0.5 * a * sg,
+        sy: sy / 6.0 * sg,
+        sz: sz / 6.0 * sg,
+    };
+    (m, chord.abs())
 }
 
 impl Section {

@@ -10,7 +10,7 @@
 //! GZ = η_G − η_B with the earth-horizontal coordinate η = y cos φ − z sin φ (y to port, z up
 //! from the baseline, φ starboard down): positive GZ rights the ship.
 
-use super::section::{clipped_area_chord, clipped_moments};
+use super::section::{clipped_moments, clipped_moments_chord};
 use super::Hull;
 use crate::error::{require_in, require_positive, Error, Result};
 use crate::numerics::illinois;
@@ -142,8 +142,8 @@ impl<'a> Stations<'a> {
             .collect();
         let tol = 1e-10 * volume;
         let newton = guess.and_then(|g| self.newton(sc, &elevation, volume, (lo, hi), g, tol));
-        let h = match newton {
-            Some(h) => h,
+        let (h, (v, sy, sz)) = match newton {
+            Some(root) => root,
             None => {
                 let volume_at = |h: f64| self.immersed(sc, h, &elevation, false).0;
                 let v_hi = volume_at(hi);
@@ -156,18 +156,20 @@ impl<'a> Stations<'a> {
                 // V(h) − ∇ increases with h: Illinois regula falsi on the bracket (a few
                 // iterations instead of bisection's forty), to 1e-10 relative in volume.
                 let f = |h: f64| volume_at(h) - volume;
-                illinois(f, (lo, f(lo)), (hi, v_hi - volume), 200, |_, fh, lo, hi| {
+                let h = illinois(f, (lo, f(lo)), (hi, v_hi - volume), 200, |_, fh, lo, hi| {
                     fh.abs() <= tol || hi - lo < 1e-12
-                })
+                });
+                (h, self.immersed(sc, h, &elevation, true))
             }
         };
-        let (v, sy, sz) = self.immersed(sc, h, &elevation, true);
         let eta_b = (sy * c - sz * s) / v;
         Ok((-kg * s - eta_b, h))
     }
 
-    /// Newton's method for V(h) = ∇ from `h` inside (lo, hi); None when a step leaves the
-    /// bracket (narrowed as it goes), the slope vanishes or 8 steps do not reach `tol`.
+    /// Newton's method for V(h) = ∇ from `h` inside (lo, hi): the root and the immersed
+    /// volume and moments there (integrated with each step, as [`Stations::immersed`] would);
+    /// None when a step leaves the bracket (narrowed as it goes), the slope vanishes or 8 steps
+    /// do not reach `tol`.
     fn newton(
         &self,
         sc: (f64, f64),
@@ -176,20 +178,22 @@ impl<'a> Stations<'a> {
         (mut lo, mut hi): (f64, f64),
         mut h: f64,
         tol: f64,
-    ) -> Option<f64> {
+    ) -> Option<(f64, (f64, f64, f64))> {
         for _ in 0..8 {
             if !(h > lo && h < hi) {
                 return None;
             }
-            let (mut v, mut dv) = (0.0, 0.0);
+            let (mut v, mut sy, mut sz, mut dv) = (0.0, 0.0, 0.0, 0.0);
             for ((s, &wi), &e) in self.hull.sections.iter().zip(&self.weights).zip(elevation) {
-                let (a, b) = clipped_area_chord(&s.points, sc, h + e);
-                v += wi * a;
+                let (a, b) = clipped_moments_chord(&s.points, sc, h + e);
+                v += wi * a.area;
+                sy += wi * a.sy;
+                sz += wi * a.sz;
                 dv += wi * b;
             }
             let f = v - volume;
             if f.abs() <= tol {
-                return Some(h);
+                return Some((h, (v, sy, sz)));
             }
             if f < 0.0 {
                 lo = h;
