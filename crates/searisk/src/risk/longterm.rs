@@ -326,6 +326,8 @@ pub fn long_term(
     let [surf_event, broaching_event, capsize_event] =
         ["surf_riding", "broaching", "capsize"].map(|n| index.get(n).copied());
     let mut per_year = vec![0.0; names.len()];
+    // Surf-riding probabilities per (H_s, T_z, Fn).
+    let mut captured: HashMap<(u64, u64, u64), f64> = HashMap::new();
     let total_hours: f64 = legs.iter().map(|l| l.hours_per_year).sum();
     let (mut delay, mut reduced, mut fuel) = (0.0, 0.0, 0.0);
     // (cycles per year, σ) of every condition, for the long-term VBM.
@@ -472,9 +474,13 @@ pub fn long_term(
                             let waves = hours * 3600.0 / cell.tz;
                             let froude = ship.froude(chosen);
                             if let (Some(w), Some(f), Some(e)) = (weights, fn_cr, surf_event) {
-                                let p = w
-                                    .probability(ship.lpp, cell.hs, cell.tz, froude, f)
-                                    .expect("weights of every cell"); // invariant: covers() above
+                                // The same sea state and speed recur (legs sharing a climate,
+                                // headings keeping the speed): each sum once.
+                                let key = (cell.hs.to_bits(), cell.tz.to_bits(), froude.to_bits());
+                                let p = *captured.entry(key).or_insert_with(|| {
+                                    w.probability(ship.lpp, cell.hs, cell.tz, froude, f)
+                                        .expect("weights of every cell") // invariant: covers() above
+                                });
                                 per_year[e] += waves * p;
                             }
                             if let Some(z) = zones.get(&(chosen.to_bits(), beta.to_bits())) {
