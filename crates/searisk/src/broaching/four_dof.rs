@@ -36,19 +36,22 @@
 //!   default the phase of the largest wave yaw moment towards the turn).
 //! - Diffraction and the wave's effect on the manoeuvring derivatives are not included.
 
-use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
+use nalgebra::{Matrix2, Matrix3};
 
-use super::coefficients::{estimate, Coefficients, EstimateInput, Motion};
+use super::coefficients::{estimate, Coefficients, EstimateInput};
 use super::events::{is_broaching, is_captured, Thresholds, Zone};
 use super::gz_table::GzTable;
-use super::integrate::{integrate, Dynamics, Settings, Trajectory};
-use super::steering::{Actuator, Steering};
+use super::integrate::{integrate, Settings, Trajectory};
+use super::steering::Steering;
 use super::surf_riding::SurgeModel;
 use super::wave_forces::{RegularWaveForces, WaveForceModel};
 use crate::error::{require_in, require_positive, Error, Result};
 use crate::hull::stability::Stations;
 use crate::hull::Hull;
 use crate::ship::Ship;
+
+mod equations;
+use equations::Equations;
 
 /// Which equations are integrated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -413,79 +416,6 @@ pub struct Outcome {
     pub trace: Option<Trajectory<8>>,
 }
 
-struct Equations<'a> {
-    vessel: &'a Vessel,
-    case: &'a WaveCase,
-    rate: f64,
-    kind: ModelKind,
-    hold: bool,
-    ramp: f64,
-}
-
-impl Equations<'_> {
-    fn ramp_factor(&self, t: f64) -> f64 {
-        if self.ramp > 0.0 {
-            (t / self.ramp).min(1.0)
-        } else {
-            1.0
-        }
-    }
-}
-
-impl Dynamics<8> for Equations<'_> {
-    fn rhs(&self, t: f64, y: &[f64; 8], dy: &mut [f64; 8]) {
-        let [xi, u, v, p, r, phi, chi, delta] = *y;
-        let vs = self.vessel;
-        let w = self.case;
-        let s = self.ramp_factor(t);
-        let (sc, cc) = chi.sin_cos();
-        let waves = w.forces.loads(chi, xi);
-        let h = vs.coefficients.forces(&Motion { u, v, p, r, phi });
-        let (m, (xg, zg)) = (vs.mass, vs.centre_of_gravity);
-        let thrust = vs.surge.thrust.at(u, self.rate);
-        let st = &vs.steering;
-        let xs = st.x - vs.origin_x;
-        let orbital = -w.orbital * s * (w.k * st.z).exp() * (w.k * (xi + xs * cc)).cos();
-        let ys = st.side_force(delta, u - orbital * cc, thrust, vs.rho);
-        let axial = match st.actuator {
-            Actuator::Waterjet => thrust * delta.cos(),
-            Actuator::Rudder { .. } => thrust,
-        };
-        // GZ: amidships `phase` wave lengths ahead of the crest along the ship.
-        let mid = xi - vs.origin_x * cc;
-        let phase = cc.signum() * (mid / w.wave_length - 0.5);
-        let gz = (1.0 - s) * w.calm.gz(phi, 0.0) + s * w.gz.gz(phi, phase);
-        let fx = axial - vs.surge.resistance(u)
-            + s * waves.surge
-            + m * (r * v + xg * r * r - zg * p * r)
-            + h[0];
-        let fy = ys + s * waves.sway - m * u * r + h[1];
-        let fk = -st.z * ys + s * waves.roll + m * zg * u * r + h[2] - m * vs.g * gz;
-        let fn_ = xs * ys + s * waves.yaw - m * xg * u * r + h[3];
-        match self.kind {
-            ModelKind::FourDof => {
-                let a = vs.inverse * Vector3::new(fy, fk, fn_);
-                dy[0] = u * cc - v * sc - w.celerity;
-                dy[1] = fx / vs.surge.mass;
-                dy[2] = a[0];
-                dy[3] = a[1];
-                dy[4] = a[2];
-            }
-            ModelKind::RollYaw => {
-                let a = vs.inverse_roll_yaw * Vector2::new(fk, fn_);
-                dy[0] = if self.hold { 0.0 } else { u * cc - w.celerity };
-                dy[1] = 0.0;
-                dy[2] = 0.0;
-                dy[3] = a[0];
-                dy[4] = a[1];
-            }
-        }
-        dy[5] = p;
-        dy[6] = r;
-        dy[7] = st.rate(delta, st.command(chi - w.heading, r));
-    }
-}
-
 /// The phase [wave lengths] of the largest wave yaw moment towards the commanded turn (the
 /// roll–yaw model's default critical phase).
 pub fn critical_phase(case: &WaveCase) -> f64 {
@@ -615,6 +545,7 @@ pub fn simulate(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::broaching::integrate::Dynamics;
     use crate::ship::SSC3_TOML;
 
     #[test]

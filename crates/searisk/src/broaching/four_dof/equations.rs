@@ -1,0 +1,86 @@
+//! The right-hand side of the broaching models' equations (see [`super`] for the model, its
+//! inertia matrix, force terms and decisions).
+
+use nalgebra::{Vector2, Vector3};
+
+use super::{ModelKind, Vessel, WaveCase};
+use crate::broaching::coefficients::Motion;
+use crate::broaching::integrate::Dynamics;
+use crate::broaching::steering::Actuator;
+
+/// The equations of one run.
+pub(super) struct Equations<'a> {
+    pub(super) vessel: &'a Vessel,
+    pub(super) case: &'a WaveCase,
+    /// Propeller (impeller) rate [1/s].
+    pub(super) rate: f64,
+    pub(super) kind: ModelKind,
+    /// Roll–yaw model with ξ held.
+    pub(super) hold: bool,
+    /// Wave ramp [s].
+    pub(super) ramp: f64,
+}
+
+impl Equations<'_> {
+    fn ramp_factor(&self, t: f64) -> f64 {
+        if self.ramp > 0.0 {
+            (t / self.ramp).min(1.0)
+        } else {
+            1.0
+        }
+    }
+}
+
+impl Dynamics<8> for Equations<'_> {
+    fn rhs(&self, t: f64, y: &[f64; 8], dy: &mut [f64; 8]) {
+        let [xi, u, v, p, r, phi, chi, delta] = *y;
+        let vs = self.vessel;
+        let w = self.case;
+        let s = self.ramp_factor(t);
+        let (sc, cc) = chi.sin_cos();
+        let waves = w.forces.loads(chi, xi);
+        let h = vs.coefficients.forces(&Motion { u, v, p, r, phi });
+        let (m, (xg, zg)) = (vs.mass, vs.centre_of_gravity);
+        let thrust = vs.surge.thrust.at(u, self.rate);
+        let st = &vs.steering;
+        let xs = st.x - vs.origin_x;
+        let orbital = -w.orbital * s * (w.k * st.z).exp() * (w.k * (xi + xs * cc)).cos();
+        let ys = st.side_force(delta, u - orbital * cc, thrust, vs.rho);
+        let axial = match st.actuator {
+            Actuator::Waterjet => thrust * delta.cos(),
+            Actuator::Rudder { .. } => thrust,
+        };
+        // GZ: amidships `phase` wave lengths ahead of the crest along the ship.
+        let mid = xi - vs.origin_x * cc;
+        let phase = cc.signum() * (mid / w.wave_length - 0.5);
+        let gz = (1.0 - s) * w.calm.gz(phi, 0.0) + s * w.gz.gz(phi, phase);
+        let fx = axial - vs.surge.resistance(u)
+            + s * waves.surge
+            + m * (r * v + xg * r * r - zg * p * r)
+            + h[0];
+        let fy = ys + s * waves.sway - m * u * r + h[1];
+        let fk = -st.z * ys + s * waves.roll + m * zg * u * r + h[2] - m * vs.g * gz;
+        let fn_ = xs * ys + s * waves.yaw - m * xg * u * r + h[3];
+        match self.kind {
+            ModelKind::FourDof => {
+                let a = vs.inverse * Vector3::new(fy, fk, fn_);
+                dy[0] = u * cc - v * sc - w.celerity;
+                dy[1] = fx / vs.surge.mass;
+                dy[2] = a[0];
+                dy[3] = a[1];
+                dy[4] = a[2];
+            }
+            ModelKind::RollYaw => {
+                let a = vs.inverse_roll_yaw * Vector2::new(fk, fn_);
+                dy[0] = if self.hold { 0.0 } else { u * cc - w.celerity };
+                dy[1] = 0.0;
+                dy[2] = 0.0;
+                dy[3] = a[0];
+                dy[4] = a[1];
+            }
+        }
+        dy[5] = p;
+        dy[6] = r;
+        dy[7] = st.rate(delta, st.command(chi - w.heading, r));
+    }
+}
