@@ -67,6 +67,11 @@ pub struct AssessArgs {
     pub roll: RollArgs,
 }
 
+/// Statistics rows `[speed][heading]`.
+pub type StatGrid = Vec<Vec<Vec<StatRow>>>;
+/// Moments `[speed][heading][response]`.
+pub type UnitMoments = Vec<Vec<Vec<Moments>>>;
+
 /// The validated configuration of an assessment.
 pub struct Assessment {
     /// The ship.
@@ -109,10 +114,7 @@ impl Assessment {
     }
 
     /// Runs the statistics: `rows[i][j]` for speed i and heading j.
-    pub fn compute(
-        &self,
-        progress: impl Fn(usize, usize) + Sync,
-    ) -> Result<Vec<Vec<Vec<StatRow>>>> {
+    pub fn compute(&self, progress: impl Fn(usize, usize) + Sync) -> Result<StatGrid> {
         Ok(self.compute_sharing(None, progress)?.0)
     }
 
@@ -126,7 +128,7 @@ impl Assessment {
         &self,
         unit: Option<(&[ResponseId], &SeaState)>,
         progress: impl Fn(usize, usize) + Sync,
-    ) -> Result<(Vec<Vec<Vec<StatRow>>>, Option<Vec<Vec<Vec<Moments>>>>)> {
+    ) -> Result<(StatGrid, Option<UnitMoments>)> {
         let points: Vec<usize> = (0..self.ship.points.len()).collect();
         let standard = ResponseId::standard_set(&points);
         let unit = unit.filter(|(_, sea)| {
@@ -154,7 +156,7 @@ impl Assessment {
                     .iter()
                     .map(|r| st.responses().iter().position(|q| q == r).unwrap_or(0))
                     .collect();
-                let pick = |cells: Vec<Vec<Vec<Moments>>>, slots: &[usize]| {
+                let pick = |cells: UnitMoments, slots: &[usize]| {
                     cells
                         .into_iter()
                         .map(|row| {
@@ -162,7 +164,7 @@ impl Assessment {
                                 .map(|m| slots.iter().map(|&k| m[k]).collect())
                                 .collect()
                         })
-                        .collect::<Vec<Vec<Vec<Moments>>>>()
+                        .collect::<UnitMoments>()
                 };
                 let unit_g = g.pop().unwrap_or_default();
                 let stats_g = g.pop().unwrap_or_default();
@@ -345,12 +347,7 @@ fn seakeeping(a: &AssessArgs, cfg: &Assessment) -> Result<(String, Vec<&'static 
 
 /// The statistics grid, its summary table, the long table and the shared unit moments of
 /// [`Assessment::compute_sharing`].
-type StatsTables = (
-    Vec<Vec<Vec<StatRow>>>,
-    Table,
-    Table,
-    Option<Vec<Vec<Vec<Moments>>>>,
-);
+type StatsTables = (StatGrid, Table, Table, Option<UnitMoments>);
 
 /// The statistics grid, its summary table (the designer's view) and the long table of every
 /// statistic: `(rows, summary, long, unit moments)`, with `unit` as in
@@ -553,7 +550,7 @@ fn operability_study(a: &AssessArgs, ship: &Ship) -> Result<Study> {
 /// and the polar SVG.
 fn operability(
     study: &Study,
-    unit: Option<Vec<Vec<Vec<Moments>>>>,
+    unit: Option<UnitMoments>,
 ) -> Result<(OperabilityGrid, Table, String)> {
     let og = match unit {
         Some(u) => operability_grid_from_unit_moments(

@@ -200,7 +200,7 @@ impl<'a> Stations<'a> {
             } else {
                 hi = h;
             }
-            if !(dv > 0.0) {
+            if dv.is_nan() || dv <= 0.0 {
                 return None;
             }
             h -= f / dv;
