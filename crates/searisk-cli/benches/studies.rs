@@ -6,7 +6,12 @@
 //!   profile (112-cell climate, 2 legs, 5 headings, the 38 → 18 kn reduction ladder), surf-riding
 //!   loss-of-control events;
 //! - `sweep_1000`: the 1000 variants of studies/ssc3-sweep.toml (B × T × GM), significant values
-//!   and risk and cost on that profile (target: under 30 s).
+//!   and risk and cost on that profile (target: under 30 s);
+//! - `assess_default`: the whole default `searisk assess` pipeline in the process (statistics,
+//!   transfer functions, operability, SGISC, broaching and risk lines, tables, plots and the
+//!   seven files written to a temporary folder). The process adds its start (about 2 ms here):
+//!   README "Validation and speed" gives the wall time of `searisk assess --out DIR` itself
+//!   (target: 100 ms).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use searisk::risk::longterm::LossOfControl;
@@ -75,6 +80,17 @@ fn benches(c: &mut Criterion) {
                 .unwrap(),
             )
         })
+    });
+    let out = tempfile::tempdir().unwrap();
+    let out_dir = out.path().to_str().unwrap().to_string();
+    let cli = <searisk_cli::cli::Cli as clap::Parser>::parse_from([
+        "searisk", "assess", "--out", &out_dir,
+    ]);
+    let searisk_cli::cli::Command::Assess(assess) = &cli.command else {
+        unreachable!("parsed as assess")
+    };
+    group.bench_function("assess_default", |b| {
+        b.iter(|| black_box(searisk_cli::commands::assess::run(assess).unwrap().len()))
     });
     group.finish();
 }
