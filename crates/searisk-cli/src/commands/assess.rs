@@ -5,12 +5,15 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use searisk::criteria::operability::PeriodRule;
+use searisk::criteria::check::Plan;
+use searisk::criteria::operability::{
+    operability_grid_from_unit_moments, OperabilityGrid, PeriodRule,
+};
 use searisk::seakeeping::{Quantity, ResponseId, ResponseModel};
 use searisk::ship::PointId;
 use searisk::statistics::quadrature::DEFAULT_INTERVALS;
 use searisk::statistics::summary::RowKind;
-use searisk::statistics::{summarize, FrequencyGrid, SeaState, ShortTerm, StatRow};
+use searisk::statistics::{summarize, FrequencyGrid, Moments, SeaState, ShortTerm, StatRow};
 use searisk::waves::spectrum::Period;
 use searisk::waves::{Spectrum, Spreading};
 use searisk::Ship;
@@ -66,6 +69,11 @@ pub struct AssessArgs {
     pub roll: RollArgs,
 }
 
+/// Statistics rows `[speed][heading]`.
+pub type StatGrid = Vec<Vec<Vec<StatRow>>>;
+/// Moments `[speed][heading][response]`.
+pub type UnitMoments = Vec<Vec<Vec<Moments>>>;
+
 /// The validated configuration of an assessment.
 pub struct Assessment {
     /// The ship.
@@ -108,26 +116,74 @@ impl Assessment {
     }
 
     /// Runs the statistics: `rows[i][j]` for speed i and heading j.
-    pub fn compute(&self, progress: impl FnMut(usize, usize)) -> Result<Vec<Vec<Vec<StatRow>>>> {
+    pub fn compute(&self, progress: impl Fn(usize, usize) + Sync) -> Result<StatGrid> {
+        Ok(self.compute_sharing(None, progress)?.0)
+    }
+
+    /// As [`Assessment::compute`], and with `unit = (responses, sea)` also the moments of
+    /// `responses` in `sea` (at H_s = 1 m, say) from the same transfer-function pass:
+    /// `[i][j][k]` for speed i, heading j and response k. They come when the roll damping is
+    /// linear and `sea` has this sea's spreading (else `None`: the caller computes them). Each
+    /// response and spectrum is summed on its own, so both are the same to the bit as from
+    /// separate passes.
+    pub fn compute_sharing(
+        &self,
+        unit: Option<(&[ResponseId], &SeaState)>,
+        progress: impl Fn(usize, usize) + Sync,
+    ) -> Result<(StatGrid, Option<UnitMoments>)> {
         let points: Vec<PointId> = self.ship.point_ids().collect();
-        let st = ShortTerm::new(
-            &self.ship,
-            &self.sea,
-            self.grid.clone(),
-            ResponseId::standard_set(&points),
-        )?;
+        let standard = ResponseId::standard_set(&points);
+        let unit = unit.filter(|(_, sea)| {
+            self.ship.roll().quadratic_damping == 0.0
+                && sea.direction_weights() == self.sea.direction_weights()
+        });
+        let mut responses = standard.clone();
+        for r in unit.iter().flat_map(|u| u.0) {
+            if !responses.contains(r) {
+                responses.push(*r);
+            }
+        }
+        let st = ShortTerm::new(&self.ship, &self.sea, self.grid.clone(), responses)?;
         let headings: Vec<f64> = self.headings_deg.iter().map(|d| d.to_radians()).collect();
-        let m = st.moments_grid(&self.speeds, &headings, progress);
+        let (m, unit_moments) = match unit {
+            None => (st.moments_grid(&self.speeds, &headings, progress), None),
+            Some((wanted, sea)) => {
+                let w = [
+                    st.spectral_weights(self.sea.spectrum()),
+                    st.spectral_weights(sea.spectrum()),
+                ];
+                let refs = [w[0].as_slice(), w[1].as_slice()];
+                let mut g = st.moments_grid_multi(&refs, &self.speeds, &headings, progress);
+                let slots: Vec<usize> = wanted
+                    .iter()
+                    .map(|r| st.responses().iter().position(|q| q == r).unwrap_or(0))
+                    .collect();
+                let pick = |cells: UnitMoments, slots: &[usize]| {
+                    cells
+                        .into_iter()
+                        .map(|row| {
+                            row.into_iter()
+                                .map(|m| slots.iter().map(|&k| m[k]).collect())
+                                .collect()
+                        })
+                        .collect::<UnitMoments>()
+                };
+                let unit_g = g.pop().unwrap_or_default();
+                let stats_g = g.pop().unwrap_or_default();
+                let first: Vec<usize> = (0..standard.len()).collect();
+                (pick(stats_g, &first), Some(pick(unit_g, &slots)))
+            }
+        };
         let rows = m
             .iter()
             .map(|per_speed| {
                 per_speed
                     .iter()
-                    .map(|mm| summarize(&self.ship, st.responses(), mm, self.exposure))
+                    .map(|mm| summarize(&self.ship, &standard, mm, self.exposure))
                     .collect::<searisk::Result<Vec<_>>>()
             })
             .collect::<searisk::Result<Vec<_>>>()?;
-        Ok(rows)
+        Ok((rows, unit_moments))
     }
 }
 
@@ -155,8 +211,161 @@ fn value(
 pub fn run(a: &AssessArgs) -> Result<String> {
     let cfg = Assessment::from_args(a)?;
     let ship = &cfg.ship;
+    let ship_path = a.ship.as_deref().unwrap_or(std::path::Path::new("."));
+    // The SGISC, broaching and risk lines share one hull, and need nothing from the rest: they
+    // are computed beside it on their own threads (the parallel parts of each share rayon's
+    // pool), and errors are reported in the order a sequential run meets them (the hull's
+    // first: each set of lines loaded it before anything else could fail).
+    let hull = crate::commands::broach_map::assess_hull(ship, ship_path);
+    let (main, lines) = std::thread::scope(|sc| {
+        let lines = hull.as_ref().ok().map(|h| {
+            let h = h.as_ref();
+            [
+                sc.spawn(move || crate::commands::sgisc::assess_lines(ship, h)),
+                sc.spawn(move || crate::commands::broach_map::assess_lines(ship, h)),
+                sc.spawn(move || crate::commands::risk::assess_lines(ship, h)),
+            ]
+        });
+        let main = seakeeping(a, &cfg);
+        (main, lines.map(|l| l.map(joined)))
+    });
+    let (mut out, files) = main?;
+    hull?;
+    let [sgisc, broach, risk] = lines.expect("the lines run when the hull loads"); // invariant: hull is Ok here
+    let lines = [sgisc?, broach?, vec![String::new()], risk?];
+    for line in lines.concat() {
+        out.push_str(&line);
+        out.push('\n');
+    }
+    out.push_str(&format!(
+        "\nwrote {} files to {}/: {}\n",
+        files.len(),
+        a.out.display(),
+        files.join(", ")
+    ));
+    Ok(out)
+}
+
+/// The statistics, transfer functions and operability of `assess`: the text up to the SGISC
+/// lines, and the names of the files written.
+fn seakeeping(a: &AssessArgs, cfg: &Assessment) -> Result<(String, Vec<&'static str>)> {
+    let ship = &cfg.ship;
+    let fp = focus_point(ship);
+    // The operability study's moments at H_s = 1 m come from the statistics' transfer-function
+    // pass when they can (same grid, speeds, headings and spreading, linear roll damping: see
+    // Assessment::compute_sharing); the head-sea transfer functions are computed beside it.
+    // Errors are reported in the order of a sequential run.
+    let study = operability_study(a, ship);
+    let unit_sea = study.as_ref().ok().and_then(|st| {
+        let same = st.speeds == cfg.speeds
+            && st.headings_deg == cfg.headings_deg
+            && st.sea.grid == cfg.grid;
+        let plan = Plan::new(&st.set, ship).ok().filter(|_| same)?;
+        Some((
+            plan.responses().to_vec(),
+            st.sea.sea_state(1.0, ship.g()).ok()?,
+        ))
+    });
+    let unit = unit_sea.as_ref().map(|(r, sea)| (r.as_slice(), sea));
+    let (stats, head) = std::thread::scope(|sc| {
+        let head = sc.spawn(|| head_seas(cfg, fp));
+        (statistics(cfg, fp, unit), joined(head))
+    });
+    let (rows, summary, long, unit_moments) = stats?;
+    let (rao_csv, rao_svg) = head?;
+    let fpn = fp.map_or("amidships".to_string(), |p| ship.points()[p].name.clone());
+    let polar_series: Vec<Series> = rows
+        .iter()
+        .enumerate()
+        .map(|(i, per_speed)| Series {
+            label: format!("{} kn", format_num(cfg.speeds_kn[i])),
+            points: per_speed
+                .iter()
+                .zip(&cfg.headings_deg)
+                .map(|(r, &h)| {
+                    (
+                        h,
+                        value(
+                            r,
+                            RowKind::Response(Quantity::VerticalAcceleration),
+                            fp,
+                            |x| x.std,
+                        )
+                        .unwrap_or(0.0),
+                    )
+                })
+                .collect(),
+        })
+        .collect();
+    let polar_svg = plot::polar(
+        &format!(
+            "{}: RMS vertical acceleration at {fpn} (Hs {} m, Tp {} s, cos^{})",
+            ship.name(),
+            a.hs,
+            a.tp,
+            a.spreading_n
+        ),
+        "m/s²",
+        &polar_series,
+    )?;
+
+    let study = study?;
+    let (og, op_table, op_polar) = operability(&study, unit_moments)?;
+
+    // Everything computed: now write, each file atomically.
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("creating output folder {}", a.out.display()))?;
+    let files = [
+        ("summary.csv", summary.csv()?),
+        ("stats.csv", long.csv()?),
+        ("rao_head_seas.csv", rao_csv?),
+        ("rao_head_seas.svg", rao_svg),
+        ("polar_acceleration.svg", polar_svg),
+        ("operability.csv", op_table.csv()?),
+        ("operability_polar.svg", op_polar),
+    ];
+    for (name, text) in &files {
+        write_atomic(&a.out.join(name), text.as_bytes())?;
+    }
+    let mut out = summary.text();
+    out.push_str(&format!(
+        "\noperability ({}, Tp {} s, cos^{}): lowest limiting Hs per speed\n",
+        study.set.name, a.tp, a.spreading_n
+    ));
+    for (i, kn) in cfg.speeds_kn.iter().enumerate() {
+        let (j, l) = og.limits[i]
+            .iter()
+            .enumerate()
+            .min_by(|x, y| x.1.hs.total_cmp(&y.1.hs))
+            .expect("at least one heading"); // invariant: headings include 0 and 180
+        out.push_str(&format!(
+            "  {} kn: {:.2} m at {} deg, limited by {}\n",
+            format_num(*kn),
+            l.hs,
+            format_num(cfg.headings_deg[j]),
+            l.criterion
+                .map_or("nothing", |c| study.set.criteria[c].name.as_str())
+        ));
+    }
+    out.push('\n');
+    Ok((out, files.map(|f| f.0).to_vec()))
+}
+
+/// The statistics grid, its summary table, the long table and the shared unit moments of
+/// [`Assessment::compute_sharing`].
+type StatsTables = (StatGrid, Table, Table, Option<UnitMoments>);
+
+/// The statistics grid, its summary table (the designer's view) and the long table of every
+/// statistic: `(rows, summary, long, unit moments)`, with `unit` as in
+/// [`Assessment::compute_sharing`].
+fn statistics(
+    cfg: &Assessment,
+    fp: Option<PointId>,
+    unit: Option<(&[ResponseId], &SeaState)>,
+) -> Result<StatsTables> {
+    let ship = &cfg.ship;
     let bar = progress::bar(0, "statistics directions");
-    let rows = cfg.compute(|done, total| {
+    let (rows, unit_moments) = cfg.compute_sharing(unit, |done, total| {
         bar.set_length(total as u64);
         bar.set_position(done as u64);
     })?;
@@ -184,7 +393,6 @@ pub fn run(a: &AssessArgs) -> Result<String> {
 
     // Summary: the designer's view.
     let cog = ship.point_index("CoG").ok();
-    let fp = focus_point(ship);
     let mut scols: Vec<String> = [
         "speed_kn",
         "heading_deg",
@@ -262,6 +470,12 @@ pub fn run(a: &AssessArgs) -> Result<String> {
         }
     }
 
+    Ok((rows, summary, long, unit_moments))
+}
+
+/// The head-sea RAO table at each speed (as `rao_head_seas.csv`) and its plots.
+fn head_seas(cfg: &Assessment, fp: Option<PointId>) -> Result<(Result<String>, String)> {
+    let ship = &cfg.ship;
     // Head-sea RAOs at each speed, and the plots.
     let model = ResponseModel::new(ship);
     let omegas: Vec<f64> = (0..=160).map(|i| 0.1 + i as f64 * 0.0225).collect();
@@ -326,44 +540,13 @@ pub fn run(a: &AssessArgs) -> Result<String> {
         &panels,
         2,
     )?;
-    let polar_series: Vec<Series> = rows
-        .iter()
-        .enumerate()
-        .map(|(i, per_speed)| Series {
-            label: format!("{} kn", format_num(cfg.speeds_kn[i])),
-            points: per_speed
-                .iter()
-                .zip(&cfg.headings_deg)
-                .map(|(r, &h)| {
-                    (
-                        h,
-                        value(
-                            r,
-                            RowKind::Response(Quantity::VerticalAcceleration),
-                            fp,
-                            |x| x.std,
-                        )
-                        .unwrap_or(0.0),
-                    )
-                })
-                .collect(),
-        })
-        .collect();
-    let polar_svg = plot::polar(
-        &format!(
-            "{}: RMS vertical acceleration at {fpn} (Hs {} m, Tp {} s, cos^{})",
-            ship.name(),
-            a.hs,
-            a.tp,
-            a.spreading_n
-        ),
-        "m/s²",
-        &polar_series,
-    )?;
+    Ok((rao.csv(), rao_svg))
+}
 
-    // Operability polar for the criteria set, in the same sea shape (Tp, γ, spreading).
+/// The operability study for the criteria set, in the same sea shape (T_p, γ, spreading).
+fn operability_study(a: &AssessArgs, ship: &Ship) -> Result<Study> {
     let set = inputs::criteria_set(&a.set, ship.lpp())?;
-    let study = Study::new(
+    Study::new(
         ship.clone(),
         set,
         PeriodRule::PeakPeriod(a.tp),
@@ -372,63 +555,33 @@ pub fn run(a: &AssessArgs) -> Result<String> {
         &a.omega_range,
         &a.speeds_kn,
         a.heading_step_deg,
-    )?;
-    let og = study.compute()?;
+    )
+}
+
+/// The operability grid (from the shared unit moments when there are some), `operability.csv`
+/// and the polar SVG.
+fn operability(
+    study: &Study,
+    unit: Option<UnitMoments>,
+) -> Result<(OperabilityGrid, Table, String)> {
+    let og = match unit {
+        Some(u) => operability_grid_from_unit_moments(
+            &study.ship,
+            &study.set,
+            &study.sea,
+            &study.speeds,
+            &study.headings(),
+            u,
+            |_, _| {},
+        )?,
+        None => study.compute_quietly()?,
+    };
     let op_table = study.table(&og);
     let op_polar = study.polars(&og)?.swap_remove(0);
+    Ok((og, op_table, op_polar.1))
+}
 
-    // Everything computed: now write, each file atomically.
-    std::fs::create_dir_all(&a.out)
-        .with_context(|| format!("creating output folder {}", a.out.display()))?;
-    let files = [
-        ("summary.csv", summary.csv()?),
-        ("stats.csv", long.csv()?),
-        ("rao_head_seas.csv", rao.csv()?),
-        ("rao_head_seas.svg", rao_svg),
-        ("polar_acceleration.svg", polar_svg),
-        ("operability.csv", op_table.csv()?),
-        ("operability_polar.svg", op_polar.1),
-    ];
-    for (name, text) in &files {
-        write_atomic(&a.out.join(name), text.as_bytes())?;
-    }
-    let mut out = summary.text();
-    out.push_str(&format!(
-        "\noperability ({}, Tp {} s, cos^{}): lowest limiting Hs per speed\n",
-        study.set.name, a.tp, a.spreading_n
-    ));
-    for (i, kn) in cfg.speeds_kn.iter().enumerate() {
-        let (j, l) = og.limits[i]
-            .iter()
-            .enumerate()
-            .min_by(|x, y| x.1.hs.total_cmp(&y.1.hs))
-            .expect("at least one heading"); // invariant: headings include 0 and 180
-        out.push_str(&format!(
-            "  {} kn: {:.2} m at {} deg, limited by {}\n",
-            format_num(*kn),
-            l.hs,
-            format_num(cfg.headings_deg[j]),
-            l.criterion
-                .map_or("nothing", |c| study.set.criteria[c].name.as_str())
-        ));
-    }
-    out.push('\n');
-    let ship_path = a.ship.as_deref().unwrap_or(std::path::Path::new("."));
-    let lines = [
-        crate::commands::sgisc::assess_lines(ship, ship_path)?,
-        crate::commands::broach_map::assess_lines(ship, ship_path)?,
-        vec![String::new()],
-        crate::commands::risk::assess_lines(ship, a.ship.as_deref())?,
-    ];
-    for line in lines.concat() {
-        out.push_str(&line);
-        out.push('\n');
-    }
-    out.push_str(&format!(
-        "\nwrote {} files to {}/: {}\n",
-        files.len(),
-        a.out.display(),
-        files.map(|f| f.0).join(", ")
-    ));
-    Ok(out)
+/// The result of a scoped thread, its panic passed on.
+fn joined<T>(h: std::thread::ScopedJoinHandle<'_, T>) -> T {
+    h.join().unwrap_or_else(|p| std::panic::resume_unwind(p))
 }
