@@ -426,3 +426,57 @@ fn four_dof_loss_of_control_weighs_the_zones_of_the_local_waves() {
         "the estimated SuperSeaCat 3 broaches at 30 kn in quartering seas"
     );
 }
+
+#[test]
+fn a_cell_that_cannot_be_evaluated_is_recorded_and_the_sums_go_on() {
+    // Issue 11: one failing case aborted a whole risk run. With γ = 1 a T_z of 30 s asks for
+    // T_p = T_z/0.71 = 42 s, beyond the spectrum's 40 s: that cell is recorded with its hours,
+    // and the other cell's events are those of a run on it alone, scaled by its share.
+    let ship = Ship::from_toml(SSC3_TOML).unwrap();
+    let set = CriteriaSet::builtin("nordforsk-fast-craft", ship.lpp()).unwrap();
+    let mut opts = options(1e8);
+    opts.gamma = 1.0;
+    let good = RawCell {
+        hs_m: 2.0,
+        tz_s: 6.5,
+        weight: 3.0,
+    };
+    let bad = RawCell {
+        hs_m: 2.0,
+        tz_s: 30.0,
+        weight: 1.0,
+    };
+    let run = |cells: Vec<RawCell>| {
+        long_term(
+            &ship,
+            &set,
+            &[leg(1000.0, cells, 150.0, 30.0)],
+            &Policy::KeepSpeed,
+            &opts,
+            &LossModels::default(),
+        )
+        .unwrap()
+    };
+    let both = run(vec![good, bad]);
+    let alone = run(vec![good]);
+    assert_eq!(both.failed_cells.len(), 1);
+    let f = &both.failed_cells[0];
+    assert_eq!((f.hs, f.tz), (2.0, 30.0));
+    assert!(
+        (f.hours_per_year - 250.0).abs() < 1e-9,
+        "{}",
+        f.hours_per_year
+    );
+    assert!(f.error.contains("peak period"), "{}", f.error);
+    assert!(alone.failed_cells.is_empty());
+    for (a, b) in both.events.iter().zip(&alone.events) {
+        // The good cell has 3/4 of the leg's hours in `both`, all of them in `alone`.
+        assert!(
+            (a.per_year - 0.75 * b.per_year).abs() <= 1e-9 * b.per_year.abs().max(1e-300),
+            "{}: {} vs 0.75 × {}",
+            a.name,
+            a.per_year,
+            b.per_year
+        );
+    }
+}

@@ -216,6 +216,7 @@ struct RiskJson<'a> {
     costs: &'a searisk::risk::assessment::CostBreakdown,
     speed_reduction: SpeedReduction,
     vbm: VbmJson,
+    failed_cells: &'a [searisk::risk::longterm::FailedCell],
 }
 
 /// Speed reduction of the policy over the profile.
@@ -255,6 +256,7 @@ pub fn run(a: &RiskArgs) -> Result<String> {
                 delay_hours_per_year: lt.delay_hours_per_year,
                 fuel_change: lt.fuel_change,
             },
+            failed_cells: &lt.failed_cells,
             vbm: VbmJson {
                 limit_n_m: vbm_limit,
                 design_n_m: lt.vbm_design,
@@ -326,7 +328,21 @@ pub fn summary_lines(lt: &LongTerm, report: &RiskReport, vbm_limit: f64) -> Vec<
         .iter()
         .filter(|r| r.risk_index.is_some())
         .max_by_key(|r| r.risk_index);
-    let mut v = vec![
+    let mut v = Vec::new();
+    if let Some(first) = lt.failed_cells.first() {
+        let hours: f64 = lt.failed_cells.iter().map(|c| c.hours_per_year).sum();
+        v.push(format!(
+            "{} scatter cells ({:.1} h/year) could not be evaluated and are left out of the sums \
+             (JSON: failed_cells); the first, Hs {} m Tz {} s on {}: {}",
+            lt.failed_cells.len(),
+            hours,
+            first.hs,
+            first.tz,
+            first.leg,
+            first.error
+        ));
+    }
+    v.extend([
         format!(
             "speed reduced {:.1} % of the time: {:.0} h/year of delay, fuel {:+.1} %",
             100.0 * lt.reduced_share,
@@ -348,7 +364,7 @@ pub fn summary_lines(lt: &LongTerm, report: &RiskReport, vbm_limit: f64) -> Vec<
             "expected cost per year: {:.4e} (events {:.4e}, delay {:.4e}, fuel {:.4e}, building annuity {:.4e} on {:.0} t of structure)",
             c.total_per_year, c.events, c.delay, c.fuel, c.building, c.structural_weight_t
         ),
-    ];
+    ]);
     if let Some(w) = worst {
         v.push(format!(
             "highest risk index: {} (RI {}, {})",

@@ -118,6 +118,24 @@ pub struct LongTerm {
     pub vbm_design: f64,
     /// Wave cycles of VBM per year.
     pub vbm_cycles_per_year: f64,
+    /// Scatter cells that could not be evaluated (a sea state outside the spectrum's range, a
+    /// failed pass): recorded and left out of the sums, which go on without them.
+    pub failed_cells: Vec<FailedCell>,
+}
+
+/// A scatter cell the long-term sums could not evaluate.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct FailedCell {
+    /// The leg.
+    pub leg: String,
+    /// H_s [m].
+    pub hs: f64,
+    /// T_z [s].
+    pub tz: f64,
+    /// The operating hours per year the cell stands for, left out.
+    pub hours_per_year: f64,
+    /// Why.
+    pub error: String,
 }
 
 /// The (H_s, T_z) of every scatter cell of the legs.
@@ -301,6 +319,7 @@ pub fn long_term(
     let (grid_r, grid_s, ds, dr) = coarse_grid();
     // Unit-H_s moment grids, shared by legs with the same T_z, speeds and headings.
     let mut unit_cache: HashMap<(u64, Vec<u64>, Vec<u64>), UnitGrid> = HashMap::new();
+    let mut failed_cells: Vec<FailedCell> = Vec::new();
     for leg in legs {
         let headings: Vec<f64> = leg.headings.iter().map(|h| h.0).collect();
         let mut speeds: Vec<f64> = leg
@@ -334,17 +353,24 @@ pub fn long_term(
             .copied()
             .filter(|tz| !unit_cache.contains_key(&key_of(*tz)))
             .collect();
+        // A T_z class whose sea state cannot be built fails its cells, not the run.
+        let mut failed_tz: HashMap<u64, String> = HashMap::new();
+        let mut seas: Vec<(f64, SeaState)> = Vec::with_capacity(missing.len());
+        for &tz in &missing {
+            match sea_for(tz, 1.0) {
+                Ok(s) => seas.push((tz, s)),
+                Err(e) => {
+                    failed_tz.insert(tz.to_bits(), e.to_string());
+                }
+            }
+        }
+        let missing: Vec<f64> = seas.iter().map(|(tz, _)| *tz).collect();
         if linear && !missing.is_empty() {
-            let st = ShortTerm::new(
-                ship,
-                &sea_for(missing[0], 1.0)?,
-                opts.grid.clone(),
-                responses.clone(),
-            )?;
-            let weights: Vec<Vec<f64>> = missing
+            let st = ShortTerm::new(ship, &seas[0].1, opts.grid.clone(), responses.clone())?;
+            let weights: Vec<Vec<f64>> = seas
                 .iter()
-                .map(|tz| Ok(st.spectral_weights(&sea_for(*tz, 1.0)?.spectrum)))
-                .collect::<Result<_>>()?;
+                .map(|(_, s)| st.spectral_weights(&s.spectrum))
+                .collect();
             let refs: Vec<&[f64]> = weights.iter().map(Vec::as_slice).collect();
             let grids = st.moments_grid_multi(&refs, &speeds, &headings, |_, _| {});
             for (tz, g) in missing.iter().zip(grids) {
@@ -356,18 +382,34 @@ pub fn long_term(
             let key = key_of(tz);
             let unit = if linear { unit_cache.get(&key) } else { None };
             for cell in leg.scatter.iter().filter(|c| c.tz == tz) {
+                let mut fail = |error: String| {
+                    failed_cells.push(FailedCell {
+                        leg: leg.name.clone(),
+                        hs: cell.hs,
+                        tz: cell.tz,
+                        hours_per_year: cell.probability * leg.hours_per_year,
+                        error,
+                    })
+                };
+                if let Some(e) = failed_tz.get(&tz.to_bits()) {
+                    fail(e.clone());
+                    continue;
+                }
                 // The cell's moments: the unit grid scaled by H_s² where it is used (linear
                 // responses), or this sea state's own grid.
                 let own_grid = match unit {
                     Some(_) => None,
                     None => {
-                        let st = ShortTerm::new(
-                            ship,
-                            &sea_at(cell.hs)?,
-                            opts.grid.clone(),
-                            responses.clone(),
-                        )?;
-                        Some(st.moments_grid(&speeds, &headings, |_, _| {}))
+                        let st = sea_at(cell.hs).and_then(|sea| {
+                            ShortTerm::new(ship, &sea, opts.grid.clone(), responses.clone())
+                        });
+                        match st {
+                            Ok(st) => Some(st.moments_grid(&speeds, &headings, |_, _| {})),
+                            Err(e) => {
+                                fail(e.to_string());
+                                continue;
+                            }
+                        }
                     }
                 };
                 let hs2 = cell.hs * cell.hs;
@@ -492,5 +534,6 @@ pub fn long_term(
         vbm_curve,
         vbm_design,
         vbm_cycles_per_year: cycles,
+        failed_cells,
     })
 }
