@@ -40,11 +40,13 @@ fn benches(c: &mut Criterion) {
         b.iter(|| {
             black_box(
                 searisk::broaching::surge_map::surf_riding_map(
-                    &surge,
-                    ship.lpp(),
-                    ship.g(),
+                    &searisk::broaching::surge_map::MapSetup {
+                        model: &surge,
+                        length: ship.lpp(),
+                        g: ship.g(),
+                        timing: &timing,
+                    },
                     &cases,
-                    &timing,
                     &force,
                     &|_, _| {},
                 )

@@ -6,7 +6,7 @@ use searisk::broaching::surf_riding::{
     melnikov_threshold, surge_force_amplitude, SurgeModel, Thrust,
 };
 use searisk::broaching::surge_map::{
-    surf_riding_map, surf_riding_map_each, MapCase, RunTiming, Zone,
+    surf_riding_map, surf_riding_map_each, MapCase, MapSetup, RunTiming, Zone,
 };
 use searisk::hull::{Hull, Section};
 
@@ -15,6 +15,15 @@ fn boxhull() -> Hull {
         .map(|i| Section::from_half(-25.0 + 50.0 * i as f64 / 80.0, &[(4.0, 0.0), (4.0, 6.0)]))
         .collect();
     Hull::new(s, 3.0).unwrap()
+}
+
+fn setup<'a>(model: &'a SurgeModel, length: f64, g: f64, timing: &'a RunTiming) -> MapSetup<'a> {
+    MapSetup {
+        model,
+        length,
+        g,
+        timing,
+    }
 }
 
 fn model() -> SurgeModel {
@@ -46,7 +55,7 @@ fn simulated_boundary_matches_melnikov_and_maps_are_reproducible() {
         })
         .collect();
     let timing = RunTiming::default();
-    let zones = surf_riding_map(&m, l, g, &cases, &timing, &force, &|_, _| {}).unwrap();
+    let zones = surf_riding_map(&setup(&m, l, g, &timing), &cases, &force, &|_, _| {}).unwrap();
     // Below the boundary: none; above: surf-riding; one switch.
     let first = zones
         .iter()
@@ -70,8 +79,9 @@ fn simulated_boundary_matches_melnikov_and_maps_are_reproducible() {
         .num_threads(1)
         .build()
         .unwrap();
-    let single =
-        pool.install(|| surf_riding_map(&m, l, g, &cases, &timing, &force, &|_, _| {}).unwrap());
+    let single = pool.install(|| {
+        surf_riding_map(&setup(&m, l, g, &timing), &cases, &force, &|_, _| {}).unwrap()
+    });
     assert_eq!(zones, single);
 }
 
@@ -101,7 +111,7 @@ fn a_failed_case_is_recorded_and_the_map_goes_on() {
         })
         .collect();
     let timing = RunTiming::default();
-    let each = surf_riding_map_each(&m, l, g, &cases, &timing, &force, &|_, _| {});
+    let each = surf_riding_map_each(&setup(&m, l, g, &timing), &cases, &force, &|_, _| {});
     assert!(each[0].is_ok() && each[2].is_ok());
     assert_eq!(each[0], each[2]);
     assert!(each[1]
@@ -109,5 +119,5 @@ fn a_failed_case_is_recorded_and_the_map_goes_on() {
         .unwrap_err()
         .to_string()
         .contains("no force"));
-    assert!(surf_riding_map(&m, l, g, &cases, &timing, &force, &|_, _| {}).is_err());
+    assert!(surf_riding_map(&setup(&m, l, g, &timing), &cases, &force, &|_, _| {}).is_err());
 }

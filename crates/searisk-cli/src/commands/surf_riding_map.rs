@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use anyhow::{bail, Result};
 use clap::Args;
 use searisk::broaching::surf_riding::{melnikov_threshold, surge_force_amplitude};
-use searisk::broaching::surge_map::{surf_riding_map_each, MapCase, RunTiming, Zone};
+use searisk::broaching::surge_map::{surf_riding_map_each, MapCase, MapSetup, RunTiming, Zone};
 
 use crate::args::Linspace;
 use crate::commands::common::{failures_table, zones_table};
@@ -63,15 +63,14 @@ pub fn run(a: &SurfMapArgs) -> Result<String> {
         })
         .collect();
     let bar = progress::bar(cases.len() as u64, "surf-riding map runs");
-    let results = surf_riding_map_each(
-        &model,
-        l,
-        ship.g(),
-        &cases,
-        &RunTiming::default(),
-        &force,
-        &|d, _| bar.set_position(d as u64),
-    );
+    let timing = RunTiming::default();
+    let setup = MapSetup {
+        model: &model,
+        length: l,
+        g: ship.g(),
+        timing: &timing,
+    };
+    let results = surf_riding_map_each(&setup, &cases, &force, &|d, _| bar.set_position(d as u64));
     bar.finish_and_clear();
     let zones: Vec<Option<Zone>> = results.iter().map(|z| z.as_ref().ok().copied()).collect();
     let extra = [

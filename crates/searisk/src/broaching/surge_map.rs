@@ -118,30 +118,44 @@ pub struct MapCase {
 /// count, each case being computed alone. `surge_force(λ, H)` gives f [N]; `progress(done,
 /// total)` is called as cases finish.
 pub fn surf_riding_map(
-    model: &SurgeModel,
-    length: f64,
-    g: f64,
+    setup: &MapSetup<'_>,
     cases: &[MapCase],
-    timing: &RunTiming,
     surge_force: &(dyn Fn(f64, f64) -> Result<f64> + Sync),
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<Zone>> {
-    surf_riding_map_each(model, length, g, cases, timing, surge_force, progress)
+    surf_riding_map_each(setup, cases, surge_force, progress)
         .into_iter()
         .collect()
+}
+
+/// What every case of a surf-riding map shares: the surge model, the ship length L [m], g
+/// [m/s²] and the run timing.
+#[derive(Debug, Clone, Copy)]
+pub struct MapSetup<'a> {
+    /// The calm-water surge model.
+    pub model: &'a SurgeModel,
+    /// Ship length L [m].
+    pub length: f64,
+    /// Gravity g [m/s²].
+    pub g: f64,
+    /// Duration, ramp and window of each run.
+    pub timing: &'a RunTiming,
 }
 
 /// [`surf_riding_map`] with each case's own result: a failed case is recorded as its error and
 /// the others still run.
 pub fn surf_riding_map_each(
-    model: &SurgeModel,
-    length: f64,
-    g: f64,
+    setup: &MapSetup<'_>,
     cases: &[MapCase],
-    timing: &RunTiming,
     surge_force: &(dyn Fn(f64, f64) -> Result<f64> + Sync),
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Vec<Result<Zone>> {
+    let MapSetup {
+        model,
+        length,
+        g,
+        timing,
+    } = *setup;
     let done = AtomicUsize::new(0);
     cases
         .par_iter()
