@@ -7,23 +7,26 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use searisk::criteria::operability::ScatterCell;
+use searisk::waves::scatter::{builtin, RawCell, Scatter};
 
-fn scatter(name: &str) -> searisk::Result<Vec<ScatterCell>> {
+fn scatter(name: &str) -> searisk::Result<Scatter> {
     match name.strip_prefix("builtin:") {
-        Some(b) => searisk::risk::scatter::builtin(b),
-        None => Ok(vec![
-            ScatterCell {
-                hs: 1.5,
-                tz: 5.5,
-                probability: 0.7,
-            },
-            ScatterCell {
-                hs: 3.5,
-                tz: 7.5,
-                probability: 0.3,
-            },
-        ]),
+        Some(b) => builtin(b).cloned(),
+        None => Scatter::new(
+            "fuzz",
+            vec![
+                RawCell {
+                    hs_m: 1.5,
+                    tz_s: 5.5,
+                    weight: 0.7,
+                },
+                RawCell {
+                    hs_m: 3.5,
+                    tz_s: 7.5,
+                    weight: 0.3,
+                },
+            ],
+        ),
     }
 }
 
