@@ -24,17 +24,14 @@ fn one_pass_gives_the_statistics_and_the_operability_of_separate_passes() {
     };
     let cfg = Assessment::from_args(a).unwrap();
     let set = searisk_cli::inputs::criteria_set(&a.set, cfg.ship.lpp()).unwrap();
-    let study = Study::new(
-        cfg.ship.clone(),
-        set,
+    let sea = Study::sea(
         PeriodRule::PeakPeriod(a.tp),
         a.gamma,
         Some(a.spreading_n),
         &a.omega_range,
-        &a.speeds_kn,
-        a.heading_step_deg,
     )
     .unwrap();
+    let study = Study::new(cfg.ship.clone(), set, sea, &a.speeds_kn, a.heading_step_deg).unwrap();
     let plan = Plan::new(&study.set, &cfg.ship).unwrap();
     let unit_sea = study.sea.sea_state(1.0, cfg.ship.g()).unwrap();
     let (rows, unit) = cfg

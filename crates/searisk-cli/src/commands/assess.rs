@@ -546,16 +546,13 @@ fn head_seas(cfg: &Assessment, fp: Option<PointId>) -> Result<(Result<String>, S
 /// The operability study for the criteria set, in the same sea shape (T_p, γ, spreading).
 fn operability_study(a: &AssessArgs, ship: &Ship) -> Result<Study> {
     let set = inputs::criteria_set(&a.set, ship.lpp())?;
-    Study::new(
-        ship.clone(),
-        set,
+    let sea = Study::sea(
         PeriodRule::PeakPeriod(a.tp),
         a.gamma,
         Some(a.spreading_n),
         &a.omega_range,
-        &a.speeds_kn,
-        a.heading_step_deg,
-    )
+    )?;
+    Study::new(ship.clone(), set, sea, &a.speeds_kn, a.heading_step_deg)
 }
 
 /// The operability grid (from the shared unit moments when there are some), `operability.csv`

@@ -104,26 +104,33 @@ pub struct Study {
 }
 
 impl Study {
-    /// Builds a study; `ship` is already loaded.
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        ship: Ship,
-        set: CriteriaSet,
+    /// The operating sea of a study from the arguments: how T_p follows H_s, JONSWAP γ, the cosⁿ
+    /// spreading (`None`: long-crested) and the integration range.
+    pub fn sea(
         rule: PeriodRule,
         gamma: f64,
         spreading_n: Option<i64>,
         omega_range: &OmegaRange,
+    ) -> Result<SeaModel> {
+        Ok(SeaModel {
+            period: rule,
+            gamma,
+            spreading: inputs::spreading(spreading_n)?,
+            grid: FrequencyGrid::simpson(omega_range.lo, omega_range.hi, DEFAULT_INTERVALS)?,
+        })
+    }
+
+    /// Builds a study of `ship` (already loaded) for the set in the sea, at `speeds_kn` and
+    /// headings every `heading_step_deg`.
+    pub fn new(
+        ship: Ship,
+        set: CriteriaSet,
+        sea: SeaModel,
         speeds_kn: &[f64],
         heading_step_deg: f64,
     ) -> Result<Self> {
         let speeds = inputs::speeds(&ship, speeds_kn)?;
         let headings_deg = inputs::heading_grid(heading_step_deg)?;
-        let sea = SeaModel {
-            period: rule,
-            gamma,
-            spreading: inputs::spreading(spreading_n)?,
-            grid: FrequencyGrid::simpson(omega_range.lo, omega_range.hi, DEFAULT_INTERVALS)?,
-        };
         // Validate the spectrum parameters once, at a mid-range height.
         sea.sea_state(2.0, ship.g())?;
         Ok(Study {
@@ -284,16 +291,8 @@ pub fn run(a: &OperabilityArgs) -> Result<String> {
         (tp, None) => PeriodRule::PeakPeriod(tp.unwrap_or(8.0)),
     };
     let spreading = (!a.long_crested).then_some(a.spreading_n);
-    let study = Study::new(
-        ship,
-        set,
-        rule,
-        a.gamma,
-        spreading,
-        &a.omega_range,
-        &a.speeds_kn,
-        a.heading_step_deg,
-    )?;
+    let sea = Study::sea(rule, a.gamma, spreading, &a.omega_range)?;
+    let study = Study::new(ship, set, sea, &a.speeds_kn, a.heading_step_deg)?;
     let scatter = a.scatter.as_deref().map(read_scatter).transpose()?;
     let g = study.compute()?;
     for row in &g.limits {
