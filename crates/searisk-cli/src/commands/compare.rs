@@ -210,25 +210,23 @@ pub fn run(a: &CompareArgs) -> Result<String> {
             .iter()
             .map(|(n, c, u)| (n.clone(), c.response, *u))
             .collect();
-        let (rt, rp) = crate::commands::comparison::rao_comparison(
-            &m.ship,
-            &m.record,
-            &a.wave,
-            &chans,
-            m.speed,
-            beta,
-            a.trial.nperseg,
-            &extra,
-        )?;
+        let recorded = crate::commands::comparison::RecordChannels {
+            record: &m.record,
+            wave: &a.wave,
+            channels: &chans,
+            nperseg: a.trial.nperseg,
+        };
+        let (rt, rp) =
+            crate::commands::comparison::rao_comparison(&m.ship, &recorded, &condition, &extra)?;
         files.push(("rao_comparison.csv", rt.csv()?));
         files.push((
             "rao_comparison.svg",
             plot::panels("Transfer functions: measured H1 and searisk", &rp, 2)?,
         ));
     }
-    if let Some(et) = crate::commands::comparison::event_comparison(
-        &m.ship, &m.record, &sea, &m.grid, m.speed, beta, &extra,
-    )? {
+    if let Some(et) =
+        crate::commands::comparison::event_comparison(&m.ship, &m.record, &condition, &extra)?
+    {
         files.push(("events_comparison.csv", et.csv()?));
     }
     write_files(&a.out, &files, t.render(a.format)?, a.format)

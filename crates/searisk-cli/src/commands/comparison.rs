@@ -7,27 +7,43 @@ use searisk::signal::crossing::upcrossings;
 use searisk::signal::transfer::{absolute_frequencies, h1};
 use searisk::signal::{WelchOptions, Window};
 use searisk::statistics::events::{green_water, slamming};
-use searisk::statistics::{FrequencyGrid, SeaState, ShortTerm};
+use searisk::statistics::ShortTerm;
 use searisk::Ship;
 
 use crate::io::records::Record;
 use crate::io::{header, Table};
 use crate::plot::{Panel, Series};
+use searisk::signal::fit::Condition;
+
+/// The measured channels of a record: the wave channel's name and each response channel
+/// (name, response, unit), with the Welch segment length.
+pub struct RecordChannels<'a> {
+    /// The record.
+    pub record: &'a Record,
+    /// Name of the wave channel.
+    pub wave: &'a str,
+    /// Response channels: name, response, SI unit.
+    pub channels: &'a [(String, ResponseId, &'static str)],
+    /// Welch segment length [samples].
+    pub nperseg: usize,
+}
 
 /// Measured H1 (response per wave channel) against the predicted |Φ| at the wave frequency of
 /// each encounter-frequency bin, where that frequency is unique (head and beam seas; following
 /// seas bins with several wave frequencies are skipped). Long-crested prediction at heading β.
-#[allow(clippy::too_many_arguments)]
 pub fn rao_comparison(
     ship: &Ship,
-    record: &Record,
-    wave: &str,
-    channels: &[(String, ResponseId, &'static str)],
-    speed: f64,
-    beta: f64,
-    nperseg: usize,
+    recorded: &RecordChannels<'_>,
+    condition: &Condition<'_>,
     extra: &[String],
 ) -> Result<(Table, Vec<Panel>)> {
+    let RecordChannels {
+        record,
+        wave,
+        channels,
+        nperseg,
+    } = *recorded;
+    let (speed, beta) = (condition.speed, condition.heading);
     let x = &record.channel(wave)?.values;
     let model = ResponseModel::new(ship);
     let opt = WelchOptions::new(Window::Hann, nperseg);
@@ -107,12 +123,15 @@ pub fn rao_comparison(
 pub fn event_comparison(
     ship: &Ship,
     record: &Record,
-    sea: &SeaState,
-    grid: &FrequencyGrid,
-    speed: f64,
-    beta: f64,
+    condition: &Condition<'_>,
     extra: &[String],
 ) -> Result<Option<Table>> {
+    let Condition {
+        sea,
+        grid,
+        speed,
+        heading: beta,
+    } = *condition;
     let mut lines = extra.to_vec();
     lines.push(
         "deck_wetness: up-crossings of the freeboard by -relative motion (7.3); keel_emergence: up-crossings of the \
