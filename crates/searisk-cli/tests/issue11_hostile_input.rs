@@ -228,6 +228,16 @@ fn issue11_ship_file_edge_cases() {
     // /dev/zero as a ship was read until memory ran out.
     let o = searisk(&["ship", "/dev/zero"]);
     assert_bad_input(&o, &["larger than the 16 MiB"]);
+    // Every input file has the same bound, scatter diagrams included.
+    let o = searisk(&[
+        "sgisc",
+        "surf-riding",
+        "--ship",
+        &repo("ships/ssc3.toml"),
+        "--scatter",
+        "/dev/zero",
+    ]);
+    assert_bad_input(&o, &["scatter diagram /dev/zero", "larger than the 16 MiB"]);
     let o = searisk(&["ship", &repo("ships")]);
     assert_bad_input(&o, &["folder"]);
 

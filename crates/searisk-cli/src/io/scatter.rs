@@ -7,8 +7,7 @@ use std::path::Path;
 
 /// Reads a scatter-diagram CSV (`hs_m,tz_s,probability`; `#` lines are comments).
 pub fn read_scatter(path: &Path) -> Result<Scatter> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("reading scatter diagram {}", path.display()))?;
+    let text = crate::io::read_text(path, "scatter diagram", crate::io::INPUT_FILE_LIMIT)?;
     parse_scatter(&text, &path.display().to_string())
 }
 
