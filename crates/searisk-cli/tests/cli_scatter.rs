@@ -1,28 +1,19 @@
 //! End-to-end tests of scatter diagrams in the commands that take one (`sgisc --scatter`,
 //! `operability --scatter`): overflow-proof normalisation and bad files refused.
 
-use std::path::Path;
-use std::process::{Command, Output};
+mod common;
 
-fn searisk(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_searisk"))
-        .args(args)
-        .output()
-        .expect("run searisk")
-}
+use std::path::Path;
+use std::process::Output;
+
+use common::{repo, searisk, stderr, stdout};
 
 fn ssc3() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../ships/ssc3.toml")
-        .to_string_lossy()
-        .into_owned()
+    repo("ships/ssc3.toml")
 }
 
 fn out(o: &Output) -> (String, String) {
-    (
-        String::from_utf8_lossy(&o.stdout).into_owned(),
-        String::from_utf8_lossy(&o.stderr).into_owned(),
-    )
+    (stdout(o), stderr(o))
 }
 
 /// Data rows of a CSV with `#` header lines, split into fields (column row first).

@@ -91,12 +91,7 @@ pub fn run(a: &BroachMapArgs) -> Result<String> {
     });
     bar.finish_and_clear();
     // A failed case is recorded (zone `failed`, failures.csv); maps and boundaries use the rest.
-    let (all_cases, zones_of): (Vec<BroachCase>, Vec<Option<Zone>>) = cases
-        .iter()
-        .zip(&results)
-        .map(|(c, o)| (*c, o.as_ref().ok().map(|o| o.zone)))
-        .unzip();
-    let (cases, outcomes): (Vec<BroachCase>, Vec<Outcome>) = all_cases
+    let (ok_cases, outcomes): (Vec<BroachCase>, Vec<Outcome>) = cases
         .iter()
         .zip(&results)
         .filter_map(|(c, o)| o.as_ref().ok().map(|o| (*c, o.clone())))
@@ -111,19 +106,19 @@ pub fn run(a: &BroachMapArgs) -> Result<String> {
     ];
     let zones = zones_table(
         &extra,
-        all_cases.iter().zip(&zones_of).map(|(c, z)| {
+        cases.iter().zip(&results).map(|(c, o)| {
             (
                 c.steepness,
                 c.lambda_over_l,
                 c.froude,
                 c.heading.to_degrees(),
-                *z,
+                o.as_ref().ok().map(|o| o.zone),
             )
         }),
     );
     let failures = failures_table(
         &extra,
-        all_cases.iter().zip(&results).filter_map(|(c, o)| {
+        cases.iter().zip(&results).filter_map(|(c, o)| {
             o.as_ref().err().map(|e| {
                 (
                     c.steepness,
@@ -135,7 +130,7 @@ pub fn run(a: &BroachMapArgs) -> Result<String> {
             })
         }),
     );
-    let bounds = boundaries_table(&cases, &outcomes, &extra);
+    let bounds = boundaries_table(&ok_cases, &outcomes, &extra);
     let mut files = vec![
         ("zones.csv".to_string(), zones.csv()?),
         ("boundaries.csv".to_string(), bounds.csv()?),
@@ -147,7 +142,7 @@ pub fn run(a: &BroachMapArgs) -> Result<String> {
                 name,
                 map_svg(
                     &l,
-                    &cases,
+                    &ok_cases,
                     &outcomes,
                     (r, h),
                     (&a.froude, &a.hs_over_lambda),
@@ -161,7 +156,7 @@ pub fn run(a: &BroachMapArgs) -> Result<String> {
         .map(|z| format!("{} {}", n[*z as usize], z.name()))
         .collect::<Vec<_>>()
         .join(", ");
-    let mut text = format!("{} runs: {summary}\n", all_cases.len());
+    let mut text = format!("{} runs: {summary}\n", cases.len());
     if !failures.rows.is_empty() {
         text += &format!(
             "{} runs failed and are recorded in failures.csv (zone `failed` in zones.csv)\n",
