@@ -560,3 +560,32 @@ fn issue11_every_numeric_option_refuses_nan() {
         }
     }
 }
+
+#[test]
+fn issue11_a_ship_naming_its_bridge_in_capitals_uses_the_builtin_sets() {
+    // The built-in sets look for `bridge`; a ship file naming it `BRIDGE` was refused.
+    let dir = tempfile::tempdir().unwrap();
+    let ssc3 = std::fs::read_to_string(repo("ships/ssc3.toml")).unwrap();
+    assert!(ssc3.contains("name = \"bridge\""));
+    let p = dir.path().join("caps.toml");
+    std::fs::write(&p, ssc3.replace("name = \"bridge\"", "name = \"BRIDGE\"")).unwrap();
+    let o = searisk(&[
+        "criteria",
+        "--ship",
+        &p.to_string_lossy(),
+        "--set",
+        "nordforsk-fast-craft",
+        "--speed-kn",
+        "20",
+        "--heading-deg",
+        "150",
+        "--hs",
+        "2",
+        "--tp",
+        "8",
+        "--format",
+        "csv",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains(",BRIDGE,"), "{}", stdout(&o));
+}
