@@ -387,6 +387,10 @@ fn sgisc_surf_riding_gives_both_levels() {
     let c = j["level2"]["c"].as_f64().unwrap();
     assert!(c > 0.0 && c < 1.0);
     assert_eq!(j["level2"]["pass"].as_bool().unwrap(), c <= 0.005);
+    // Issue 24, item 5: `c` is the Circular's one-sided sum; the band's is beside it and, at
+    // 38 kn where the ship overtakes the shorter waves, smaller.
+    let two = j["level2"]["c_two_sided"].as_f64().unwrap();
+    assert!(two > 0.0 && two < c, "{two} vs {c}");
     let grid = std::fs::read_to_string(dir.path().join("fn_cr.csv")).unwrap();
     assert_eq!(csv_rows(&grid).len(), 1 + 80 * 100);
     assert_eq!(j["level2"]["scatter"], sc.to_str().unwrap());
@@ -412,6 +416,9 @@ fn sgisc_surf_riding_gives_both_levels() {
     let c = j["level2"]["c"].as_f64().unwrap();
     assert!(c > 0.0 && c <= 0.005, "{c}");
     assert_eq!(j["level2"]["pass"], true);
+    // At 15 kn the ship is slower than every wave of the grid: the two sums agree.
+    let two = j["level2"]["c_two_sided"].as_f64().unwrap();
+    assert!((two - c).abs() <= 1e-12 * c, "{two} vs {c}");
     // The table says which scatter too.
     let o = searisk(&["sgisc", "surf-riding", "--ship", &ship]);
     let (s, e) = out(&o);

@@ -126,15 +126,19 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
         },
         level2: Level2Json {
             c: result.as_ref().map(|r| r.c),
+            c_two_sided: result.as_ref().map(|r| r.c_two_sided),
             pass: result.as_ref().map(|r| r.pass),
             r_sr: R_SR,
             evaluated: result.is_some(),
             scatter: sea.source(),
             scatter_description: &scatter_name,
             note: reason.as_deref(),
-            method: "captured when Fn_cr < Fn < Fn_wb: Melnikov thresholds (Sakai & Umeda) on the \
-                     overtaken and overtaking branches (wave blocking, Maki et al. 2014) on r 1-3, \
-                     s 0.03-0.15 cell mid-points; Longuet-Higgins weights, nu 0.425",
+            method:
+                "c: the Circular's C2 = 1 when Fn > Fn_cr (Melnikov threshold, Sakai & Umeda), \
+                     the verdict; c_two_sided: C2 = 1 only when Fn_cr < Fn < Fn_wb (wave \
+                     blocking, Maki et al. 2014); r 1-3, s 0.03-0.15 cell mid-points; \
+                     Longuet-Higgins weights, nu 0.425; R_SR is a screening level for the \
+                     long-term probability per wave, not an event rate",
         },
     };
     if a.format == Format::Json {
@@ -174,6 +178,20 @@ fn surf_riding(a: &SurfRidingArgs) -> Result<String> {
             "2".into(),
             "c".into(),
             None::<f64>.into(),
+            reason.clone().unwrap_or_default().into(),
+        ]),
+    }
+    match &result {
+        Some(r) => t.rows.push(vec![
+            "2".into(),
+            "c_two_sided".into(),
+            r.c_two_sided.into(),
+            "capture band Fn_cr < Fn < Fn_wb (information)".into(),
+        ]),
+        None => t.rows.push(vec![
+            "2".into(),
+            "c_two_sided".into(),
+            None::<f64>.into(),
             reason.unwrap_or_default().into(),
         ]),
     }
@@ -202,7 +220,10 @@ struct Level1Json {
 /// Level 2: the long-term probability C of surf-riding and its verdict.
 #[derive(serde::Serialize)]
 struct Level2Json<'a> {
+    /// The Circular's C (one-sided, Fn > Fn_cr); `pass` is on it.
     c: Option<f64>,
+    /// C counted only in the capture band Fn_cr < Fn < Fn_wb.
+    c_two_sided: Option<f64>,
     pass: Option<bool>,
     r_sr: f64,
     evaluated: bool,

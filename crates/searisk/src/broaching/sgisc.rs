@@ -1,6 +1,13 @@
 //! IMO second-generation intact stability criteria, surf-riding/broaching, Level 2
 //! (docs/decisions.md#d-br-5): C = Σ_{H_s,T_z} W(H_s, T_z) Σ_i Σ_j w_ij C2_ij ≤ R_SR = 0.005.
 //!
+//! - C, as the Circular writes it: C2_ij = 1 when Fn > Fn_cr(r_i, s_j) (one-sided). The verdict
+//!   is on this C.
+//! - C_two_sided: C2_ij = 1 only in the capture band Fn_cr < Fn < Fn_wb (wave blocking, Maki et
+//!   al. 2014), reported beside it. For a ship slower than every wave of the grid they are equal.
+//! - R_SR is a screening level for C, a long-term probability per encountered local wave of
+//!   being in the surf-riding zone; it is not an event rate.
+//!
 //! - W(H_s, T_z): a validated scatter diagram ([`Scatter`]); IMO MSC.1/Circ.1652 uses the IACS
 //!   Rec. 34 North Atlantic table, built in as
 //!   [`builtin("iacs-north-atlantic")`](crate::waves::scatter::builtin).
@@ -42,6 +49,12 @@ impl Band {
     /// is captured: Fn_cr < Fn < Fn_wb.
     pub fn captures(&self, froude_along: f64) -> bool {
         froude_along > self.fn_cr && froude_along < self.fn_wb
+    }
+
+    /// Whether the ship exceeds the surf-riding threshold, Fn > Fn_cr: the Circular's C2_ij = 1
+    /// (MSC.1/Circ.1652, Level 2), one-sided.
+    pub fn exceeds_threshold(&self, froude_along: f64) -> bool {
+        froude_along > self.fn_cr
     }
 }
 
@@ -178,9 +191,11 @@ fn sea_state_weights(hs: f64, tz: f64, length: f64, g: f64, shape: WaveShape) ->
 /// The Level 2 result.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Level2 {
-    /// C.
+    /// C as the Circular writes it: C2_ij = 1 when Fn > Fn_cr (one-sided).
     pub c: f64,
-    /// C ≤ R_SR.
+    /// C with C2_ij = 1 only in the capture band Fn_cr < Fn < Fn_wb (wave blocking).
+    pub c_two_sided: f64,
+    /// C ≤ R_SR (the Circular's, one-sided C).
     pub pass: bool,
     /// The capture band on the grid: `bands[i][j]` for r_i, s_j.
     pub bands: Vec<Vec<Band>>,
@@ -221,16 +236,34 @@ pub fn sea_state_probability(
     tz: f64,
     bands: &[Vec<Band>],
 ) -> f64 {
+    sea_state_sums(froude, length, g, hs, tz, bands).1
+}
+
+/// The inner sums of C for one sea state: (one-sided Σ w_ij·[Fn > Fn_cr], two-sided
+/// Σ w_ij·[Fn_cr < Fn < Fn_wb]).
+fn sea_state_sums(
+    froude: f64,
+    length: f64,
+    g: f64,
+    hs: f64,
+    tz: f64,
+    bands: &[Vec<Band>],
+) -> (f64, f64) {
     let (r, s, dr, ds) = grid();
-    let mut inner = 0.0;
+    let (mut one, mut two) = (0.0, 0.0);
     for (i, &ri) in r.iter().enumerate() {
         for (j, &sj) in s.iter().enumerate() {
-            if bands[i][j].captures(froude) {
-                inner += weight(sj, ri, hs, tz, length, g, (ds, dr));
+            let b = bands[i][j];
+            if b.exceeds_threshold(froude) {
+                let w = weight(sj, ri, hs, tz, length, g, (ds, dr));
+                one += w;
+                if b.captures(froude) {
+                    two += w;
+                }
             }
         }
     }
-    inner
+    (one, two)
 }
 
 /// The local-wave weights w_ij of a set of sea states for one ship length, in grid order, so
@@ -333,12 +366,15 @@ pub fn level2_on_grid(
     sea: &Scatter,
     bands: Vec<Vec<Band>>,
 ) -> Result<Level2> {
-    let mut c = 0.0;
+    let (mut c, mut c_two_sided) = (0.0, 0.0);
     for cell in sea {
-        c += cell.probability * sea_state_probability(froude, length, g, cell.hs, cell.tz, &bands);
+        let (one, two) = sea_state_sums(froude, length, g, cell.hs, cell.tz, &bands);
+        c += cell.probability * one;
+        c_two_sided += cell.probability * two;
     }
     Ok(Level2 {
         c,
+        c_two_sided,
         pass: c <= R_SR,
         bands,
     })
@@ -517,8 +553,9 @@ mod tests {
         assert!((j.t01_over_tz - 1.07).abs() < 0.01, "{j:?}");
     }
 
-    /// Issue 18, finding 1: the band is two-sided; a ship faster than the wave-blocking
-    /// threshold is not captured, and the Level 2 sum counts only the band.
+    /// Issue 18, finding 1 and issue 24, item 5: the band is two-sided; a ship faster than the
+    /// wave-blocking threshold is not captured, and `c_two_sided` counts only the band, while
+    /// the Circular's `c` counts every Fn > Fn_cr.
     #[test]
     fn surf_riding_is_two_sided_between_fn_cr_and_fn_wb() {
         let b = Band {
@@ -543,6 +580,15 @@ mod tests {
         })
         .unwrap();
         let two_sided = level2(0.6, 50.0, 9.81, &one, |_, _| Ok(b)).unwrap();
-        assert!(one_sided.c > 0.0 && two_sided.c == 0.0);
+        assert!(one_sided.c > 0.0 && two_sided.c_two_sided == 0.0);
+        // The Circular's C does not see the upper threshold: the same for both bands.
+        assert_eq!(one_sided.c, two_sided.c);
+        assert_eq!(one_sided.c, one_sided.c_two_sided);
+        assert!(!two_sided.pass);
+        // Inside the band the two agree; below Fn_cr both are zero.
+        let inside = level2(0.5, 50.0, 9.81, &one, |_, _| Ok(b)).unwrap();
+        assert!(inside.c > 0.0 && inside.c == inside.c_two_sided);
+        let below = level2(0.3, 50.0, 9.81, &one, |_, _| Ok(b)).unwrap();
+        assert!(below.c == 0.0 && below.c_two_sided == 0.0 && below.pass);
     }
 }

@@ -399,4 +399,63 @@ mod tests {
             assert!((c.froude - v).abs() < 5e-4, "{r}: {}", c.froude);
         }
     }
+
+    /// Issue 24, item 5: with purely quadratic thrust and resistance (τ₁ = 0, R = r₂u²) the
+    /// Melnikov condition τ₀n² = (r₂ − τ₂)E[u²] and the calm-water balance
+    /// τ₀n² = (r₂ − τ₂)u_cr² give u_cr² = E[u²]: Fn_cr (and Fn_wb, on the other branch) do not
+    /// depend on the coefficients' values, only on the wave and m + m_x. By hand for f = 0 at
+    /// λ/L 2 the orbit is u = c and both thresholds are the celerity's Froude number.
+    #[test]
+    fn quadratic_propulsion_does_not_move_the_thresholds() {
+        let (l, g) = (88.0, 9.81);
+        let quad = |tau0: f64, tau2: f64, r2: f64| SurgeModel {
+            mass: 1.1 * 1.2e6,
+            thrust: Thrust {
+                tau0,
+                tau1: 0.0,
+                tau2,
+            },
+            resistance: [0.0, r2, 0.0, 0.0, 0.0],
+        };
+        let a = quad(7146.0, -300.0, 1570.0);
+        let b = quad(2.0e5, -10.0, 9000.0);
+        let h = boxhull(l, 12.0, 3.0);
+        for r in [1.0, 1.5, 2.0, 3.0] {
+            let lam = r * l;
+            for s in [0.0, 0.03, 0.08] {
+                let f = surge_force_amplitude(&h, 1025.0, g, lam, s * lam).unwrap();
+                let (ca, cb) = (
+                    melnikov_threshold(&a, f, lam, l, g).unwrap().froude,
+                    melnikov_threshold(&b, f, lam, l, g).unwrap().froude,
+                );
+                let (wa, wb) = (
+                    wave_blocking_threshold(&a, f, lam, l, g).unwrap().froude,
+                    wave_blocking_threshold(&b, f, lam, l, g).unwrap().froude,
+                );
+                assert!(
+                    (ca - cb).abs() < 1e-9 && (wa - wb).abs() < 1e-9,
+                    "r {r} s {s}"
+                );
+                // u_cr² = E[u²] on the overtaken orbit: E[u²] = c² − 2cA·(2/π) + A²/2.
+                let k = 2.0 * std::f64::consts::PI / lam;
+                let c = (g / k).sqrt();
+                let amp = 2.0 * (f / (k * a.mass)).sqrt();
+                let eu2 = c * c - 4.0 * c * amp / std::f64::consts::PI + amp * amp / 2.0;
+                assert!(
+                    (ca - eu2.sqrt() / (g * l).sqrt()).abs() < 1e-9,
+                    "r {r} s {s}"
+                );
+            }
+        }
+        // A linear resistance term breaks the independence.
+        let mut lin = quad(7146.0, -300.0, 1570.0);
+        lin.resistance[0] = 2.0e4;
+        let lam = 2.0 * l;
+        let f = surge_force_amplitude(&h, 1025.0, g, lam, 0.05 * lam).unwrap();
+        let (c1, c2) = (
+            melnikov_threshold(&a, f, lam, l, g).unwrap().froude,
+            melnikov_threshold(&lin, f, lam, l, g).unwrap().froude,
+        );
+        assert!((c1 - c2).abs() > 1e-4, "{c1} vs {c2}");
+    }
 }
