@@ -89,6 +89,7 @@ fn risk_json_has_events_and_costs_and_files_are_written() {
     let parts = [
         "events_per_year",
         "delay_per_year",
+        "cancellations_per_year",
         "fuel_per_year",
         "building_per_year",
     ]

@@ -35,6 +35,7 @@ fn leg(hours: f64, cells: Vec<RawCell>, beta_deg: f64, kn: f64) -> Leg {
         scatter: Scatter::new("test", cells).unwrap(),
         headings: vec![(beta_deg.to_radians(), 1.0)],
         speeds: vec![(knots_to_ms(kn), 1.0)],
+        sailing_hours: None,
     }
 }
 

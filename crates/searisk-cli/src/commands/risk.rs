@@ -529,8 +529,9 @@ pub fn summary_lines(lt: &LongTerm, report: &RiskReport, vbm_limit: f64) -> Vec<
     }
     if lt.cancelled_hours_per_year > 0.0 {
         v.push(format!(
-            "{:.0} h/year above the operating limit are cancelled sailings (not sailed; costed at the schedule rate)",
-            lt.cancelled_hours_per_year
+            "{:.0} h/year above the operating limit are cancelled sailings: {:.1} sailings/year, \
+             costed per sailing ({:.4e}/year)",
+            lt.cancelled_hours_per_year, c.cancelled_sailings_per_year, c.cancellations
         ));
     }
     if lt.guidance_share > 0.0 {
@@ -558,8 +559,18 @@ pub fn summary_lines(lt: &LongTerm, report: &RiskReport, vbm_limit: f64) -> Vec<
             lt.vbm_cycles_per_year
         ),
         format!(
-            "expected cost per year: {:.4e} (events {:.4e}, delay {:.4e}, fuel {:.4e}, building annuity {:.4e} on {:.0} t of structure)",
-            c.total_per_year, c.events, c.delay, c.fuel, c.building, c.structural_weight_t
+            "expected cost per year: {:.4e} (events {:.4e}, delay {:.4e}{}, cancelled sailings {:.4e}, fuel {:.4e}, building annuity {:.4e} on {:.0} t of structure)",
+            c.total_per_year,
+            c.events,
+            c.delay,
+            match (c.delay_operator, c.delay_passenger_time) {
+                (Some(o), Some(p)) => format!(" = operator {o:.4e} + passengers' time {p:.4e}"),
+                _ => String::new(),
+            },
+            c.cancellations,
+            c.fuel,
+            c.building,
+            c.structural_weight_t
         ),
     ]);
     if let Some(w) = worst {
@@ -609,16 +620,33 @@ fn files(
     for (k, v, u) in [
         ("events_per_year", c.events, "currency/year"),
         ("delay_per_year", c.delay, "currency/year"),
+        ("cancellations_per_year", c.cancellations, "currency/year"),
         ("fuel_per_year", c.fuel, "currency/year"),
         ("building_per_year", c.building, "currency/year"),
         ("total_per_year", c.total_per_year, "currency/year"),
         ("building_capital", c.building_capital, "currency"),
         ("structural_weight_t", c.structural_weight_t, "t"),
         ("delay_hours_per_year", lt.delay_hours_per_year, "h/year"),
+        (
+            "cancelled_sailings_per_year",
+            c.cancelled_sailings_per_year,
+            "1/year",
+        ),
         ("reduced_speed_share", lt.reduced_share, "-"),
         ("fuel_change", lt.fuel_change, "-"),
     ] {
         costs.rows.push(vec![k.into(), v.into(), u.into()]);
+    }
+    // The delay's two parts, where they were given apart (one schedule rate has none).
+    for (k, v) in [
+        ("delay_operator_per_year", c.delay_operator),
+        ("delay_passenger_time_per_year", c.delay_passenger_time),
+    ] {
+        if let Some(v) = v {
+            costs
+                .rows
+                .push(vec![k.into(), v.into(), "currency/year".into()]);
+        }
     }
     let mut vbm = Table::new(
         header(&[format!(

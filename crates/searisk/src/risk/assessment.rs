@@ -62,9 +62,21 @@ pub struct CostBreakdown {
     /// Σ events × their cost.
     #[serde(rename = "events_per_year")]
     pub events: f64,
-    /// Delay hours × schedule rate.
+    /// Delay hours × the delay rates (`schedule_cost_per_hour`, or the operator's and the
+    /// passengers' parts); cancelled sailings are apart, in `cancellations_per_year`.
     #[serde(rename = "delay_per_year")]
     pub delay: f64,
+    /// The operator's part of `delay` (None where one schedule rate was given).
+    #[serde(rename = "delay_operator_per_year")]
+    pub delay_operator: Option<f64>,
+    /// The passengers' time part of `delay` (None where one schedule rate was given).
+    #[serde(rename = "delay_passenger_time_per_year")]
+    pub delay_passenger_time: Option<f64>,
+    /// Cancelled sailings a year (by the operating limit).
+    pub cancelled_sailings_per_year: f64,
+    /// Cancelled sailings × the cost of one (the operator's and the passengers').
+    #[serde(rename = "cancellations_per_year")]
+    pub cancellations: f64,
     /// Fuel change from speed reduction (negative: saved).
     #[serde(rename = "fuel_per_year")]
     pub fuel: f64,
@@ -122,7 +134,17 @@ pub fn assess(ship: &Ship, profile: &Profile, lt: &LongTerm) -> Result<RiskRepor
                 spec.and_then(|c| c.severity)
                     .unwrap_or_else(|| default_severity(k))
             };
-            let cost = spec.and_then(|c| c.cost).unwrap_or(0.0);
+            // A slamming or green-water criterion's hours are priced by the counted events of
+            // the same point (issue 24, item 6): not costed twice.
+            let counted = e
+                .cost_counted_by
+                .as_ref()
+                .is_some_and(|n| lt.events.iter().any(|o| &o.name == n));
+            let cost = if counted {
+                0.0
+            } else {
+                spec.and_then(|c| c.cost).unwrap_or(0.0)
+            };
             let fi = frequency_index(e.per_year);
             let ri = fi.zip(severity.index()).map(|(f, s)| f + s);
             let fi_range = e.ci95_per_year.map(|[lo, hi]| {
@@ -151,9 +173,19 @@ pub fn assess(ship: &Ship, profile: &Profile, lt: &LongTerm) -> Result<RiskRepor
         .collect();
     let c = &profile.costs;
     let events: f64 = rows.iter().map(|r| r.cost_per_year).sum();
-    // Cancelled sailings (above the operating limit) cost their hours at the schedule rate.
-    let delay = (lt.delay_hours_per_year + lt.cancelled_hours_per_year)
-        * c.schedule_cost_per_hour.unwrap_or(0.0);
+    // Delay: the operator's cash and the passengers' time, apart where both are given.
+    let (delay, delay_operator, delay_passenger_time) = match c.schedule_cost_per_hour {
+        Some(rate) => (lt.delay_hours_per_year * rate, None, None),
+        None => {
+            let op = lt.delay_hours_per_year * c.operator_cost_per_hour.unwrap_or(0.0);
+            let pax = lt.delay_hours_per_year * c.passenger_time_cost_per_hour.unwrap_or(0.0);
+            (op + pax, Some(op), Some(pax))
+        }
+    };
+    // Cancelled sailings (above the operating limit) are costed per sailing.
+    let cancellations = lt.cancelled_sailings_per_year
+        * (c.cancelled_sailing_cost.unwrap_or(0.0)
+            + c.cancelled_sailing_passenger_cost.unwrap_or(0.0));
     let fuel = lt.fuel_change * lt.hours_per_year * c.fuel_cost_per_hour.unwrap_or(0.0);
     let (weight, capital, building) = match (c.structure_cost_per_tonne, ship.depth) {
         (Some(rate), Some(depth)) if rate > 0.0 => {
@@ -179,11 +211,15 @@ pub fn assess(ship: &Ship, profile: &Profile, lt: &LongTerm) -> Result<RiskRepor
         costs: CostBreakdown {
             events,
             delay,
+            delay_operator,
+            delay_passenger_time,
+            cancelled_sailings_per_year: lt.cancelled_sailings_per_year,
+            cancellations,
             fuel,
             building,
             structural_weight_t: weight,
             building_capital: capital,
-            total_per_year: events + delay + fuel + building,
+            total_per_year: events + delay + cancellations + fuel + building,
         },
     })
 }

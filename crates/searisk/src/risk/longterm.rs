@@ -26,7 +26,7 @@ use std::collections::HashMap;
 use crate::broaching::events::Zone;
 use crate::broaching::sgisc::{LocalWaveWeights, WaveShape};
 use crate::criteria::check::Plan;
-use crate::criteria::sets::CriteriaSet;
+use crate::criteria::sets::{CriteriaSet, Measure};
 use crate::error::{require_in, Error, Result};
 pub use crate::risk::bending::iacs_wave_moment;
 use crate::risk::bending::vbm_distribution;
@@ -112,6 +112,11 @@ pub struct EventEstimate {
     /// `split-time` (docs/dynamic-stability.md, "Rare events").
     #[serde(skip_serializing_if = "Option::is_none")]
     pub method: Option<&'static str>,
+    /// For a slamming or green-water criterion: the counted event (`slamming@P`,
+    /// `green_water@P`) whose cost per event already prices what the criterion's hours measure,
+    /// so the hours are not costed too (issue 24, item 6).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cost_counted_by: Option<String>,
 }
 
 /// The long-term result.
@@ -136,6 +141,9 @@ pub struct LongTerm {
     /// Operating hours a year in sea states above the operating limit, not sailed
     /// ([`Options::max_hs`]).
     pub cancelled_hours_per_year: f64,
+    /// Sailings a year cancelled by the operating limit: each leg's cancelled hours over its
+    /// sailing's duration ([`Leg::sailing_hours`]; legs without one count none).
+    pub cancelled_sailings_per_year: f64,
     /// Share of operating time under the MSC.1/Circ.1228 guidance (`imo-guidance`: speed
     /// brought to its limit or course turned).
     pub guidance_share: f64,
@@ -220,6 +228,9 @@ struct EventNames {
     index: HashMap<String, usize>,
     /// The event of each check of the criteria plan, in the plan's order.
     checks: Vec<String>,
+    /// Per event of `names`: the counted event that carries its cost, for a slamming or
+    /// green-water criterion at a point whose events are counted (issue 24, item 6).
+    counted_by: Vec<Option<String>>,
 }
 
 impl EventNames {
@@ -243,10 +254,30 @@ impl EventNames {
                 }
             })
             .collect();
+        // The event counts behind a slamming or green-water criterion at a point (the same
+        // point's `slamming@P` / `green_water@P`), so that its hours are not costed again.
+        let counted: Vec<Option<String>> = plan
+            .evaluate(set, ship, &vec![Moments::default(); plan.responses().len()])
+            .iter()
+            .map(|c| {
+                let p = &ship.points[c.point?];
+                match set.criteria[c.criterion].measure {
+                    Measure::Slamming if p.local_draught.is_some() => {
+                        Some(format!("slamming@{}", p.name))
+                    }
+                    Measure::GreenWater if p.freeboard.is_some() => {
+                        Some(format!("green_water@{}", p.name))
+                    }
+                    _ => None,
+                }
+            })
+            .collect();
         let mut names: Vec<(String, Hazard)> = Vec::new();
-        for n in &checks {
+        let mut counted_by = Vec::new();
+        for (n, by) in checks.iter().zip(counted) {
             if !names.iter().any(|(m, _)| m == n) {
                 names.push((n.clone(), Hazard::Injury));
+                counted_by.push(by);
             }
         }
         for (i, _) in rel {
@@ -266,6 +297,7 @@ impl EventNames {
             names.push(("broaching".into(), Hazard::LossOfControl));
             names.push(("capsize".into(), Hazard::LossOfControl));
         }
+        counted_by.resize(names.len(), None);
         let index = names
             .iter()
             .enumerate()
@@ -275,6 +307,7 @@ impl EventNames {
             names,
             index,
             checks,
+            counted_by,
         }
     }
 }
@@ -325,6 +358,7 @@ pub fn long_term(
         names,
         index,
         checks: check_names,
+        counted_by,
     } = EventNames::new(ship, set, &plan, &rel, bands.is_some(), four_dof);
     // Every event's slot in `per_year`, looked up once.
     let check_slots: Vec<usize> = check_names.iter().map(|n| index[n]).collect();
@@ -361,6 +395,7 @@ pub fn long_term(
     let mut loss_conditions: Vec<LossCondition> = Vec::new();
     let mut guided_hours = 0.0;
     let mut cancelled = 0.0;
+    let mut cancelled_sailings = 0.0;
     for leg in legs {
         let mut headings: Vec<f64> = leg.headings.iter().map(|h| h.0).collect();
         let mut speeds: Vec<f64> = leg
@@ -434,6 +469,9 @@ pub fn long_term(
             for cell in leg.scatter.iter().filter(|c| c.tz == tz) {
                 if opts.max_hs.is_some_and(|m| cell.hs > m) {
                     cancelled += cell.probability * leg.hours_per_year;
+                    if let Some(h) = leg.sailing_hours {
+                        cancelled_sailings += cell.probability * leg.hours_per_year / h;
+                    }
                     continue;
                 }
                 let mut fail = |error: String| {
@@ -605,7 +643,8 @@ pub fn long_term(
     let events = names
         .iter()
         .zip(&per_year)
-        .map(|((n, h), y)| EventEstimate {
+        .zip(counted_by)
+        .map(|(((n, h), y), by)| EventEstimate {
             name: n.clone(),
             hazard: *h,
             per_hour: y / total_hours,
@@ -613,6 +652,7 @@ pub fn long_term(
             ci95_per_year: None,
             extrapolated_per_year: None,
             method: None,
+            cost_counted_by: by,
         })
         .collect();
     let (vbm_curve, vbm_design, cycles) = vbm_distribution(&vbm_terms);
@@ -627,6 +667,7 @@ pub fn long_term(
         vbm_cycles_per_year: cycles,
         guidance_share: guided_hours / total_hours,
         cancelled_hours_per_year: cancelled,
+        cancelled_sailings_per_year: cancelled_sailings,
         loss_conditions,
         loss_table_hours: None,
         failed_cells,
@@ -658,6 +699,7 @@ impl LongTerm {
                 ci95_per_year: Some(y.ci95_per_year),
                 extrapolated_per_year: Some(y.extrapolated_per_year),
                 method: Some(y.method),
+                cost_counted_by: None,
             });
         }
         Ok(())

@@ -79,6 +79,9 @@ pub struct Leg {
     pub headings: Vec<(f64, f64)>,
     /// Nominal speeds [m/s] with their weights (summing to 1).
     pub speeds: Vec<(f64, f64)>,
+    /// Duration of one sailing [h]: the route's hours between its waypoints, or the leg's
+    /// `sailing_hours`; cancelled sailings are counted with it (None: not known).
+    pub sailing_hours: Option<f64>,
 }
 
 /// The master's speed policy.
@@ -417,6 +420,19 @@ impl Profile {
                 require_in(&field("speeds_kn"), *v, 0.0, 100.0, true, "kn (0 to 100)")?;
                 speeds.push((knots_to_ms(*v), w));
             }
+            let sailing_hours = l
+                .sailing_hours
+                .map(|h| {
+                    require_in(
+                        &field("sailing_hours"),
+                        h,
+                        0.0,
+                        hours,
+                        true,
+                        "h (more than 0, at most the leg's hours_per_year)",
+                    )
+                })
+                .transpose()?;
             let Some(r) = &l.route else {
                 if !l.wave_sectors.is_empty() {
                     return Err(Error::Inconsistent(format!(
@@ -443,6 +459,7 @@ impl Profile {
                     scatter: scatter(&l.scatter)?,
                     headings,
                     speeds,
+                    sailing_hours,
                 });
                 continue;
             };
@@ -453,6 +470,8 @@ impl Profile {
                 )));
             }
             let (parts, route) = super::route::expand(&l.name, r, &l.wave_sectors, &field)?;
+            let route_hours: f64 = route.segments.iter().map(|s| s.hours).sum();
+            let sailing_hours = sailing_hours.or(Some(route_hours));
             for part in parts {
                 legs.push(Leg {
                     name: part.name,
@@ -460,6 +479,7 @@ impl Profile {
                     scatter: scatter(part.scatter.as_deref().unwrap_or(&l.scatter))?,
                     headings: part.headings,
                     speeds: speeds.clone(),
+                    sailing_hours,
                 });
             }
             routes.push(route);
@@ -508,11 +528,46 @@ impl Profile {
         let c = &f.costs;
         for (k, v) in [
             ("schedule_cost_per_hour", c.schedule_cost_per_hour),
+            ("operator_cost_per_hour", c.operator_cost_per_hour),
+            (
+                "passenger_time_cost_per_hour",
+                c.passenger_time_cost_per_hour,
+            ),
+            ("cancelled_sailing_cost", c.cancelled_sailing_cost),
+            (
+                "cancelled_sailing_passenger_cost",
+                c.cancelled_sailing_passenger_cost,
+            ),
             ("fuel_cost_per_hour", c.fuel_cost_per_hour),
             ("structure_cost_per_tonne", c.structure_cost_per_tonne),
         ] {
             if let Some(x) = v {
                 require_in(&format!("costs.{k}"), x, 0.0, f64::INFINITY, false, "≥ 0")?;
+            }
+        }
+        if c.schedule_cost_per_hour.is_some()
+            && (c.operator_cost_per_hour.is_some() || c.passenger_time_cost_per_hour.is_some())
+        {
+            return Err(Error::Inconsistent(
+                "costs: give schedule_cost_per_hour (one rate for every delay hour) or \
+                 operator_cost_per_hour and passenger_time_cost_per_hour (its two parts), not both"
+                    .into(),
+            ));
+        }
+        let max_hs = p
+            .max_hs_m
+            .map(|h| require_in("profile.max_hs_m", h, 0.0, 30.0, true, "m (0 to 30)"))
+            .transpose()?;
+        let per_sailing = c.cancelled_sailing_cost.unwrap_or(0.0)
+            + c.cancelled_sailing_passenger_cost.unwrap_or(0.0);
+        if let (Some(_), true) = (max_hs, per_sailing > 0.0) {
+            if let Some(l) = legs.iter().find(|l| l.sailing_hours.is_none()) {
+                return Err(Error::Missing {
+                    field: format!("leg \"{}\".sailing_hours", l.name.escape_debug()),
+                    hint: "cancelled sailings are costed per sailing: give the leg a route or \
+                           sailing_hours (h, the duration of one sailing)"
+                        .into(),
+                });
             }
         }
         Ok(Profile {
@@ -524,10 +579,7 @@ impl Profile {
             gamma,
             spreading,
             vbm_limit,
-            max_hs: p
-                .max_hs_m
-                .map(|h| require_in("profile.max_hs_m", h, 0.0, 30.0, true, "m (0 to 30)"))
-                .transpose()?,
+            max_hs,
             loss_of_control,
             dsa,
             consequences: f.consequences.clone(),

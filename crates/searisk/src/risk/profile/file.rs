@@ -77,6 +77,9 @@ pub struct LegSpec {
     /// their own scatter diagrams.
     #[serde(default)]
     pub wave_sectors: Vec<crate::risk::route::WaveSectorSpec>,
+    /// Duration of one sailing [h] (default with a route: its hours between the waypoints), to
+    /// count cancelled sailings.
+    pub sailing_hours: Option<f64>,
 }
 
 /// A consequence class and cost for an event (or a kind of event).
@@ -93,8 +96,17 @@ pub struct ConsequenceSpec {
 #[derive(Debug, Clone, Copy, Default, Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct CostRates {
-    /// Cost of one hour of delay.
+    /// Cost of one hour of delay, the operator's and the passengers' together (or give its two
+    /// parts, `operator_cost_per_hour` and `passenger_time_cost_per_hour`).
     pub schedule_cost_per_hour: Option<f64>,
+    /// The operator's cash cost of one hour of delay (crew, ship time; fuel is costed apart).
+    pub operator_cost_per_hour: Option<f64>,
+    /// The passengers' time lost in one hour of delay (passengers × value of time).
+    pub passenger_time_cost_per_hour: Option<f64>,
+    /// The operator's cost of one cancelled sailing (lost revenue net of running costs saved).
+    pub cancelled_sailing_cost: Option<f64>,
+    /// The passengers' time lost by one cancelled sailing (passengers × wait × value of time).
+    pub cancelled_sailing_passenger_cost: Option<f64>,
     /// Fuel cost per hour at the nominal speed.
     pub fuel_cost_per_hour: Option<f64>,
     /// Building cost per tonne of structure.
