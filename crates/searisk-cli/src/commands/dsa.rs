@@ -187,6 +187,7 @@ fn json(ship: &searisk::Ship, r: &DsaResult, defs: &[String], a: &BroachingArgs)
         "capsize_angle_deg": r.capsize_angle.to_degrees(),
         "stability_failure_angle_deg": r.failure_angle.to_degrees(),
         "max_lateral_acceleration_m_s2": r.max_lateral_acceleration,
+        "captures_per_hour_encounter_integral": r.captures_per_hour,
         "method": METHOD,
     });
     Ok(format!("{}\n", serde_json::to_string_pretty(&v)?))
@@ -274,6 +275,10 @@ fn table(
         r.capsize_angle.to_degrees(),
         r.max_lateral_acceleration,
         r.max_heading_deviation.to_degrees()
+    ));
+    out.push_str(&format!(
+        "hazardous captures by the encounter integral (Longuet-Higgins waves above the capture floor, no sampling error): {:.4e}/h\n",
+        r.captures_per_hour
     ));
     Ok(out)
 }

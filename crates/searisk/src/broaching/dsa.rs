@@ -30,6 +30,7 @@
 //!   counted; nor is a ship that merely sails at the celerity of a long, low swell
 //!   (docs/decisions.md#d-dsa-3, #d-dsa-9).
 
+pub mod encounters;
 mod hazard;
 pub mod split_time;
 
@@ -231,6 +232,10 @@ pub struct DsaResult {
     pub failure_angle: f64,
     /// Largest lateral specific force at the highest location where people may be [m/s²].
     pub max_lateral_acceleration: f64,
+    /// Hazardous captures met an hour by the encounter integral ([`encounters`]): local waves
+    /// whose surge force reaches the capture floor, from the Longuet-Higgins density of the
+    /// condition's sea, without sampling error (issue 24, item 2a).
+    pub captures_per_hour: f64,
 }
 
 /// The event definitions, with their numbers, for outputs.
@@ -415,6 +420,15 @@ pub fn assess(
         capsize_angle: capsize,
         failure_angle: failure,
         max_lateral_acceleration: fold(|r| r.max_lateral_acceleration),
+        captures_per_hour: encounters::captures_per_hour(
+            vessel,
+            &floor,
+            cond.hs,
+            cond.tp * crate::waves::periods::dnv_tz_over_tp(cond.gamma),
+            crate::broaching::sgisc::WaveShape::jonswap(cond.gamma)?,
+            cond.speed,
+            cond.heading,
+        )?,
     })
 }
 
