@@ -224,7 +224,9 @@ fn with_the_strip_model_the_wave_part_is_the_strips_own() {
         .map(|k| strip[k].as_f64().unwrap())
         .sum();
     assert!((sum - strip["total"].as_f64().unwrap()).abs() < 1e-12);
-    // Ikeda's speed correction raises the strips' wave damping at 38 kn.
+    // Issue 26, defect 3: Ikeda's wave speed factor is not stacked on the strips' damping,
+    // which carries the speed in its own equations: the same wave part at 38 kn, with Ikeda's
+    // speed-corrected value reported apart.
     let fast = json(&[
         "roll-damping",
         "--ship",
@@ -236,5 +238,7 @@ fn with_the_strip_model_the_wave_part_is_the_strips_own() {
         "--format",
         "json",
     ]);
-    assert!(fast["wave"].as_f64().unwrap() > ws);
+    assert_eq!(fast["wave"].as_f64().unwrap(), ws);
+    let critical = fast["critical_damping_n_m_s"].as_f64().unwrap();
+    assert!(fast["method_wave_n_m_s"].as_f64().unwrap() / critical > 1.5 * ws);
 }

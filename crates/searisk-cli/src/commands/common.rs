@@ -80,11 +80,20 @@ pub fn roll_header(ship: &Ship) -> String {
     );
     let default = if r.damping_given { "" } else { " (default)" };
     let roll = match &model {
-        searisk::seakeeping::ResponseModel::Strip(_) => format!(
+        searisk::seakeeping::ResponseModel::Strip(s) => format!(
             "roll: strip theory, coupled sway-roll-yaw about G, {gm}, potential damping of the strips plus viscous {}",
-            match r.method {
-                searisk::ship::RollDampingMethod::Ikeda => "by Ikeda's components per speed (friction, lift, bilge keel; eddy and bilge-keel B2 linearised per sea state; see `searisk roll-damping`)".to_string(),
-                searisk::ship::RollDampingMethod::Fraction => {
+            match (r.method, s.viscous_law()) {
+                (searisk::ship::RollDampingMethod::Ikeda, Some(law)) => format!(
+                    "by {} at the strips' omega_phi {:.3} rad/s and {} deg per speed, no fraction of critical (friction, lift and linear bilge keel added linearly; eddy and bilge-keel B2 linearised per sea state, at {} deg in RAOs; see `searisk roll-damping --model strip`)",
+                    law.method.name(),
+                    law.omega,
+                    law.amplitude.to_degrees(),
+                    law.amplitude.to_degrees()
+                ),
+                (searisk::ship::RollDampingMethod::Ikeda, None) => {
+                    format!("{} of the strips' critical damping: Ikeda's components could not be evaluated (see `searisk roll-damping`)", r.damping_fraction)
+                }
+                (searisk::ship::RollDampingMethod::Fraction, _) => {
                     format!("{} of the strips' critical damping{default}", r.damping_fraction)
                 }
             },

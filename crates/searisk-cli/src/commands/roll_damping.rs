@@ -84,9 +84,11 @@ struct Json<'a> {
 const WAVE_SOURCE: &str = "closed-form Frank fit L b44(omega_phi) (R7), already in the roll \
                            equation; Ikeda's/Kawahara's own wave value is method_wave_n_m_s";
 const WAVE_SOURCE_STRIP: &str = "strip theory: the strips' potential roll damping about G at \
-                                 omega_phi, with Ikeda's forward-speed correction";
+                                 the strip model's omega_phi, as its equations apply it (Ikeda's \
+                                 wave speed factor not stacked on it; with it: \
+                                 method_wave_n_m_s)";
 
-fn parts(r: &RollDampingReport) -> [(&'static str, &Component, &'static str); 6] {
+fn parts(r: &RollDampingReport, strip: bool) -> [(&'static str, &Component, &'static str); 6] {
     let d = &r.damping;
     [
         (
@@ -96,7 +98,15 @@ fn parts(r: &RollDampingReport) -> [(&'static str, &Component, &'static str); 6]
         ),
         ("eddy", &d.eddy, "eddy making, quadratic, x K^2/(1 + K^2)"),
         ("lift", &d.lift, "hull lift, linear in U"),
-        ("wave", &d.wave, "closed-form L b44(omega_phi)"),
+        (
+            "wave",
+            &d.wave,
+            if strip {
+                "strip theory b44 about G at omega_phi"
+            } else {
+                "closed-form L b44(omega_phi)"
+            },
+        ),
         ("bilge_keel", &d.bilge_keel, "normal force + hull pressure"),
         ("total", &d.total, "sum"),
     ]
@@ -115,8 +125,13 @@ pub fn run(a: &RollDampingArgs) -> Result<String> {
     let r = ship
         .roll_damping(amplitude, v)
         .with_context(|| format!("roll damping of ship file {}", a.ship.display()))?;
-    let model = ship.roll_model();
-    let critical = model.critical_damping();
+    let critical = r.critical_damping;
+    let strip = ship.model() == searisk::ship::ModelKind::Strip;
+    let wave_source = if strip {
+        WAVE_SOURCE_STRIP
+    } else {
+        WAVE_SOURCE
+    };
     // The ship's own Ikeda warnings (at the file's amplitude) are replaced by this evaluation's.
     let mut warnings: Vec<String> = ship
         .warnings()
@@ -148,12 +163,8 @@ pub fn run(a: &RollDampingArgs) -> Result<String> {
             speed_kn: ms_to_knots(v),
             critical_damping_n_m_s: critical,
             method_wave_n_m_s: r.method_wave,
-            wave_source: if ship.model() == searisk::ship::ModelKind::Strip {
-                WAVE_SOURCE_STRIP
-            } else {
-                WAVE_SOURCE
-            },
-            dimensional: parts(&r)
+            wave_source,
+            dimensional: parts(&r, strip)
                 .iter()
                 .map(|(n, c, _)| (*n, (*c).into()))
                 .collect(),
@@ -183,7 +194,7 @@ pub fn run(a: &RollDampingArgs) -> Result<String> {
              B_eq = B1 + (8/3pi) omega phi_a B2"
         ),
         format!(
-            "wave: {WAVE_SOURCE} = {:.6e} N.m.s/rad (here {:.6e})",
+            "wave: {wave_source} = {:.6e} N.m.s/rad (here {:.6e})",
             r.method_wave, r.damping.wave.equivalent
         ),
         format!(
@@ -203,7 +214,7 @@ pub fn run(a: &RollDampingArgs) -> Result<String> {
             "note",
         ],
     );
-    for (name, c, note) in parts(&r) {
+    for (name, c, note) in parts(&r, strip) {
         t.rows.push(vec![
             name.into(),
             c.fraction_of_critical.into(),

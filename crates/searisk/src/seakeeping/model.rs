@@ -28,7 +28,8 @@ pub enum ResponseModel {
 pub struct StripResponses {
     #[serde(skip)]
     model: Arc<StripModel>,
-    /// Viscous roll damping added to the strips' potential damping [N·m·s/rad] (fraction mode).
+    /// Viscous roll damping added to the strips' potential damping [N·m·s/rad] (fraction mode;
+    /// 0 in Ikeda mode).
     viscous_roll_damping: f64,
     /// Ikeda's viscous law per speed (`[roll] damping = "ikeda"`), replacing the fraction.
     viscous_law: Option<super::roll::ViscousLaw>,
@@ -40,6 +41,18 @@ pub struct StripResponses {
 }
 
 impl StripResponses {
+    /// Ikeda's viscous law the strip model applies (`[roll] damping = "ikeda"`), evaluated at
+    /// its own roll frequency; None in fraction mode.
+    pub fn viscous_law(&self) -> Option<&super::roll::ViscousLaw> {
+        self.viscous_law.as_ref()
+    }
+
+    /// The linear viscous roll damping at speed U [m/s] [N·m·s/rad]: the fraction of critical,
+    /// or Ikeda's friction + lift + linear bilge keel B₁(U) ([`super::roll::ViscousLaw::linear`]).
+    fn linear_roll_damping(&self, speed: f64) -> f64 {
+        self.viscous_roll_damping + self.viscous_law.map_or(0.0, |l| l.linear(speed))
+    }
+
     /// The outputs of a strip evaluation as a [`FrequencyResponse`].
     fn response(&self, kin: Kinematics, sin_beta: f64, r: &StripResponse) -> FrequencyResponse {
         FrequencyResponse {
@@ -111,10 +124,22 @@ impl ResponseModel {
         match (ship.model(), strip_of(ship)) {
             (ModelKind::Strip, Some(model)) => {
                 let r = ship.roll();
-                let viscous = r.damping_fraction * model.critical_roll_damping();
-                let viscous_law = match r.method {
-                    crate::ship::RollDampingMethod::Ikeda => ship.viscous_law().ok().map(|l| l.0),
+                // Ikeda mode has no fraction-of-critical part: its linear components (friction,
+                // lift, linear bilge keel) are added per speed and its quadratic ones linearised,
+                // all evaluated at the strip model's own roll frequency (issue 26, defect 1; until
+                // then 0.05 of critical stood in for the linear part, and the peak was 2.1× low).
+                // Should Ikeda's law fail (its errors are refused when the ship is validated),
+                // the fraction of critical stands in, and the header says so.
+                let law = match r.method {
+                    crate::ship::RollDampingMethod::Ikeda => ship
+                        .viscous_law_at(model.roll_natural_frequency())
+                        .ok()
+                        .map(|l| l.0),
                     crate::ship::RollDampingMethod::Fraction => None,
+                };
+                let (viscous, viscous_law) = match law {
+                    Some(l) => (0.0, Some(l)),
+                    None => (r.damping_fraction * model.critical_roll_damping(), None),
                 };
                 ResponseModel::Strip(StripResponses {
                     model,
@@ -235,7 +260,7 @@ impl ResponseModel {
                     &kin,
                     speed,
                     sin_beta,
-                    s.viscous_roll_damping + extra_roll_damping,
+                    s.linear_roll_damping(speed) + extra_roll_damping,
                 );
                 s.response(kin, sin_beta, &r)
             }
@@ -297,7 +322,7 @@ impl ResponseModel {
                                 kin: Kinematics::new(omega, speed, beta, s.g),
                                 speed,
                                 sin_beta,
-                                extra_roll_damping: s.viscous_roll_damping + e,
+                                extra_roll_damping: s.linear_roll_damping(speed) + e,
                             })
                     })
                     .collect();

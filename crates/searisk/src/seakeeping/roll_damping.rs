@@ -45,6 +45,9 @@ pub struct RollDampingReport {
     /// [N·m·s/rad]: Ikeda's is the same L·b₄₄ times Ikeda's wave speed factor, Kawahara's its
     /// own zero-speed fit times that factor. Reported only.
     pub method_wave: f64,
+    /// The critical damping 2√(C₄₄(I₄ + A₄₄)) the fractions are of [N·m·s/rad]: the closed
+    /// form's, or the strip model's 2C₄₄/ω_φ.
+    pub critical_damping: f64,
 }
 
 /// Kerlen's (1970) midship-coefficient estimate C_m = 1.006 − 0.0056 C_B^−3.56, held in
@@ -88,21 +91,34 @@ impl Ship {
     /// Out-of-range inputs give `damping.warnings`, never an error.
     pub fn roll_damping(&self, amplitude: f64, speed: f64) -> Result<RollDampingReport> {
         let model = RollModel::new(&self.roll_hull(), &self.roll);
-        let omega = model.natural_frequency();
-        // With the strip model chosen (`use_model`), the wave part is the strips' own potential
-        // roll damping about G at ω_φ, with Ikeda's forward-speed correction; else the closed
-        // form's L·b₄₄(ω_φ), which its roll equation already has (not speed corrected).
+        // With the strip model chosen (`use_model`), the components are those it applies
+        // (issue 26, defects 1 and 3): at its own roll natural frequency, with the strips'
+        // potential roll damping about G as the wave part. Strip theory carries the speed in its
+        // own equations, so Ikeda's wave speed factor is not stacked on it (it gave ×8 at
+        // 10 kn); it is reported as `method_wave` only. Else the closed form's ω_φ and
+        // L·b₄₄(ω_φ), which its roll equation already has (not speed corrected).
         let strip = (self.model() == crate::ship::ModelKind::Strip)
             .then(|| super::model::strip_of(self))
             .flatten();
-        let wave = match &strip {
-            Some(m) => m.roll_coefficients_about_g(omega).1,
-            None => self.lpp * model.sectional_damping(omega),
+        let (omega, wave, restoring, inertia) = match &strip {
+            Some(m) => {
+                let w = m.roll_natural_frequency();
+                let c44 = m.restoring()[3];
+                (w, m.roll_coefficients_about_g(w).1, c44, c44 / (w * w))
+            }
+            None => {
+                let w = model.natural_frequency();
+                (
+                    w,
+                    self.lpp * model.sectional_damping(w),
+                    model.restoring(),
+                    model.virtual_inertia(),
+                )
+            }
         };
-        let (method, mut d) = self.components(&model, amplitude, speed, wave)?;
+        let (method, mut d) = self.components(&model, omega, amplitude, speed, wave)?;
         let method_wave = d.wave.equivalent;
-        let strip_wave = strip.is_some().then_some(d.wave);
-        // The closed form's wave damping at ϖ = ω_φ: what its roll equation has at resonance.
+        // Fractions of the critical damping of the model the components serve.
         let s = crate::hydro::ikeda::Scales::new(
             omega,
             amplitude,
@@ -110,18 +126,15 @@ impl Ship {
             self.volume(),
             self.breadth,
             self.g,
-            model.restoring(),
-            model.virtual_inertia(),
+            restoring,
+            inertia,
         );
         let rescale = |c: Component| s.component(c.linear, c.quadratic);
         d.friction = rescale(d.friction);
         d.eddy = rescale(d.eddy);
         d.lift = rescale(d.lift);
         d.bilge_keel = rescale(d.bilge_keel);
-        d.wave = match strip_wave {
-            Some(w) => rescale(w),
-            None => s.component(wave, 0.0),
-        };
+        d.wave = s.component(wave, 0.0);
         let parts = [d.friction, d.eddy, d.lift, d.wave, d.bilge_keel];
         d.total = s.component(
             parts.iter().map(|c| c.linear).sum(),
@@ -134,6 +147,7 @@ impl Ship {
             speed,
             damping: d,
             method_wave,
+            critical_damping: 2.0 * (restoring * inertia).sqrt(),
         })
     }
 
@@ -142,11 +156,11 @@ impl Ship {
     fn components(
         &self,
         model: &RollModel,
+        omega: f64,
         amplitude: f64,
         speed: f64,
         wave: f64,
     ) -> Result<(ViscousMethod, RollDamping)> {
-        let omega = model.natural_frequency();
         let bk = self.roll.bilge_keel;
         let mut notes = Vec::new();
         if let Some(hull) = self.hull_geometry() {
@@ -214,13 +228,20 @@ impl Ship {
 
     pub(crate) fn viscous_law(&self) -> Result<(ViscousLaw, Vec<String>)> {
         let model = RollModel::new(&self.roll_hull(), &self.roll);
+        self.viscous_law_at(model.natural_frequency())
+    }
+
+    /// [`Ship::viscous_law`] evaluated at the roll natural frequency ω_φ [rad/s] of the model
+    /// it serves: the closed form's, or the strip model's (issue 26, defect 1).
+    pub(crate) fn viscous_law_at(&self, omega: f64) -> Result<(ViscousLaw, Vec<String>)> {
+        let model = RollModel::new(&self.roll_hull(), &self.roll);
         let phi = self.roll.ikeda_amplitude;
-        let (method, zero) = self.components(&model, phi, 0.0, 0.0)?;
+        let (method, zero) = self.components(&model, omega, phi, 0.0, 0.0)?;
         // Lift is ∝ U: its value at 1 m/s is the slope.
-        let (_, unit) = self.components(&model, phi, 1.0, 0.0)?;
+        let (_, unit) = self.components(&model, omega, phi, 1.0, 0.0)?;
         let law = ViscousLaw {
             method,
-            omega: model.natural_frequency(),
+            omega,
             amplitude: phi,
             length: self.lpp,
             friction: zero.friction.linear,
