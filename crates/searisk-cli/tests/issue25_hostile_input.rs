@@ -75,3 +75,75 @@ fn d1_an_unusable_out_is_refused_before_the_work() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("does not exist"), "{}", stderr(&o));
 }
+
+/// A route leg from the Equator to 100° W with the given route and leg speeds [kn].
+fn slow_route(dir: &std::path::Path, route_kn: &str, leg_kn: &str) -> std::path::PathBuf {
+    let scatter = common::repo("profiles/irish-sea-scatter.csv");
+    let text = format!(
+        "[profile]\nname = \"q\"\ncriteria = \"nordforsk-fast-craft\"\npolicy = \"keep-speed\"\n\
+         loss_of_control = \"off\"\n[[leg]]\nname = \"L\"\nhours_per_year = 1000.0\n\
+         scatter = \"{scatter}\"\nspeeds_kn = [{leg_kn}]\nspeed_weights = [1.0]\n[leg.route]\n\
+         speed_kn = {route_kn}\nwaypoints = [{{name = \"a\", lat_deg = 0.0, lon_deg = 0.0}}, \
+         {{name = \"b\", lat_deg = 0.0, lon_deg = -100.0}}]\n[[leg.wave_sectors]]\n\
+         from_deg = 270.0\nprobability = 1.0\n"
+    );
+    let p = dir.join("slow.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// D12: a route speed of 1e-305 kn made the segments' hours infinite and the leg's risk
+/// silently 0. Route and leg speeds below 0.5 kn are refused, naming the key and the range.
+#[test]
+fn d12_a_route_speed_too_small_for_its_hours_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    for (route_kn, leg_kn, key) in [
+        ("1e-305", "30.0", "route.speed_kn"),
+        ("0.4", "30.0", "route.speed_kn"),
+        ("30.0", "1e-305", "speeds_kn"),
+    ] {
+        let p = slow_route(dir.path(), route_kn, leg_kn);
+        for cmd in ["route", "risk"] {
+            let o = searisk(&[cmd, "--profile", p.to_str().unwrap(), "--format", "csv"]);
+            common::assert_bad_input(&o, &[key, "0.5 to 100"]);
+        }
+    }
+    // 0.5 kn is the least speed allowed: the route's hours are finite.
+    let p = slow_route(dir.path(), "0.5", "30.0");
+    let o = searisk(&["route", "--profile", p.to_str().unwrap(), "--format", "csv"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!common::stdout(&o).contains("inf"));
+}
+
+/// D13: `climate --detrend-linear` read a 23 °C cabin as 0 °C, 100 % outside the band; a
+/// temperature is an absolute level, and neither detrending nor Froude scaling applies to it.
+#[test]
+fn d13_climate_refuses_detrending_and_scaling() {
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("cl.csv");
+    let mut text = String::from("time_s,T[degC]\n");
+    for i in 0..3600 {
+        text.push_str(&format!("{i},{}\n", 23.0 + 4.0 * (i as f64 / 100.0).sin()));
+    }
+    std::fs::write(&rec, text).unwrap();
+    let r = rec.to_str().unwrap();
+    for extra in [
+        vec!["--detrend-linear"],
+        vec!["--scale", "20"],
+        vec!["--fresh-water"],
+    ] {
+        let mut args = vec!["climate", r, "--format", "csv"];
+        args.extend(extra.iter().copied());
+        common::assert_bad_input(&searisk(&args), &[extra[0], "not allowed for climate"]);
+    }
+    // As measured: the mean is about the cabin's 23 °C (5.7 cycles of the swing: 23.13).
+    let o = searisk(&["climate", r, "--format", "csv"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let row = common::stdout(&o)
+        .lines()
+        .find(|l| l.starts_with("T,"))
+        .unwrap()
+        .to_string();
+    let mean: f64 = row.split(',').nth(2).unwrap().parse().unwrap();
+    assert!((mean - 23.0).abs() < 0.5, "{row}");
+}

@@ -43,6 +43,19 @@ fn band(flag: &str, s: Option<&str>, default: (f64, f64)) -> Result<(f64, f64)> 
 
 /// `searisk climate`.
 pub fn run(a: &ClimateArgs) -> Result<String> {
+    // A temperature or a humidity is an absolute level (issue 25, D13): detrending it leaves
+    // its deviation from a line (a 23 °C cabin read as 0 °C), and Froude scaling does not apply
+    // to it.
+    if a.prep.detrend_linear {
+        bail!(
+            "--detrend-linear is not allowed for climate: a temperature or humidity is compared              with its comfort band as measured (allowed: no detrending)"
+        );
+    }
+    if a.prep.scale.is_some() || a.prep.fresh_water {
+        bail!(
+            "--scale and --fresh-water are not allowed for climate: a temperature or humidity is              not Froude scaled (allowed: full-scale records as measured)"
+        );
+    }
     let r = a.prep.load(&a.record)?;
     let tb = band(
         "--temperature-band",

@@ -417,7 +417,14 @@ impl Profile {
             let sw = weights(&field("speeds_kn"), &speeds_kn, &speed_weights)?;
             let mut speeds = Vec::new();
             for (v, w) in speeds_kn.iter().zip(sw) {
-                require_in(&field("speeds_kn"), *v, 0.0, 100.0, true, "kn (0 to 100)")?;
+                require_in(
+                    &field("speeds_kn"),
+                    *v,
+                    super::route::MIN_ROUTE_SPEED_KN,
+                    100.0,
+                    false,
+                    "kn (0.5 to 100)",
+                )?;
                 speeds.push((knots_to_ms(*v), w));
             }
             let sailing_hours = l

@@ -158,15 +158,20 @@ pub fn great_circle(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
     (wrap360(y.atan2(x).to_degrees()), d)
 }
 
+/// The least speed over a route [kn].
+pub const MIN_ROUTE_SPEED_KN: f64 = 0.5;
+
 /// The segments of a route, validated; `field` names it in errors.
 pub fn segments(route: &RouteSpec, field: &str) -> Result<Vec<Segment>> {
+    // At least 0.5 kn (issue 25, D12): a speed of 1e-305 kn made the hours infinite and the
+    // leg's risk silently 0; no ship on passage sails slower.
     let speed = require_in(
         &format!("{field}.speed_kn"),
         route.speed_kn,
-        0.0,
+        MIN_ROUTE_SPEED_KN,
         100.0,
-        true,
-        "kn (0 to 100)",
+        false,
+        "kn (0.5 to 100)",
     )?;
     if let Some(st) = route.heading_step_deg {
         require_in(
