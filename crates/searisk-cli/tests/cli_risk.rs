@@ -262,7 +262,7 @@ fn risk_with_direct_simulation_carries_intervals_and_caches_its_table() {
         &p,
         text.replace(
             "loss_of_control = \"dsa\"",
-            "dsa_budget_hours = 1.0\ndsa_min_hours = 0.004\nloss_of_control = \"dsa\" #",
+            "dsa_budget_hours = 1.0\ndsa_min_hours = 0.004\ndsa_refine_hours = 0.5\nloss_of_control = \"dsa\" #",
         ),
     )
     .unwrap();

@@ -331,7 +331,7 @@ fn sweep_takes_loss_of_control_from_direct_simulation() {
         .unwrap()
         .replace(
             "loss_of_control = \"dsa\"",
-            "dsa_budget_hours = 0.5\ndsa_min_hours = 0.003\nloss_of_control = \"dsa\" #",
+            "dsa_budget_hours = 0.5\ndsa_min_hours = 0.003\ndsa_refine_hours = 0.0\nloss_of_control = \"dsa\" #",
         );
     std::fs::write(dir.path().join("p.toml"), profile).unwrap();
     std::fs::copy(

@@ -278,3 +278,21 @@ fn the_downflooding_angle_is_read_and_checked() {
         assert!(e.contains("hull.downflooding_angle_deg"), "{e}");
     }
 }
+
+/// D-DSA-10 as revised in issue 24 (item 3): of two consistent estimates the narrower interval
+/// decides; a count of DIRECT_ENOUGH or more, or intervals that miss, keep the count.
+#[test]
+fn the_narrower_consistent_interval_decides_between_count_and_split_time() {
+    use searisk::broaching::dsa::{split_time_decides, DIRECT_ENOUGH};
+    // 8 events in 54 h: Garwood [3.45, 15.76]/54 per hour, a span of 4.6.
+    let direct = [3.45 / 54.0, 15.76 / 54.0];
+    // A consistent split-time interval spanning 50×: the count is the better estimate.
+    assert!(!split_time_decides(8, direct, [0.01, 0.5]));
+    // One spanning 2× inside the count's: the split-time estimate decides.
+    assert!(split_time_decides(8, direct, [0.1, 0.2]));
+    // Nothing counted: the count's interval starts at 0, any consistent estimate is narrower.
+    assert!(split_time_decides(0, [0.0, 3.69], [1e-9, 1e-3]));
+    // Intervals that miss each other, or enough events: the count.
+    assert!(!split_time_decides(8, direct, [1e-4, 1e-3]));
+    assert!(!split_time_decides(DIRECT_ENOUGH, direct, [0.1, 0.2]));
+}

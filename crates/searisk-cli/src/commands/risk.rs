@@ -278,6 +278,7 @@ pub fn assess_lines(ship: &Ship, hull: Option<&Hull>) -> Result<(Vec<String>, Op
     let full = profile.dsa;
     profile.dsa.budget_hours = ASSESS_DSA_HOURS;
     profile.dsa.min_hours = 0.02;
+    profile.dsa.refine_hours = 0.0;
     for leg in &mut profile.legs {
         leg.speeds = vec![(service, 1.0)];
     }

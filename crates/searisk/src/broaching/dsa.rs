@@ -118,7 +118,7 @@ impl Default for DsaOptions {
 
 /// The revision of the simulation and its event definitions: part of the cache key of
 /// loss-of-control tables, raised whenever a change alters their numbers.
-pub const REVISION: u32 = 5;
+pub const REVISION: u32 = 6;
 
 /// The number of events.
 pub const N_EVENTS: usize = 4;
@@ -236,6 +236,24 @@ pub struct DsaResult {
     /// whose surge force reaches the capture floor, from the Longuet-Higgins density of the
     /// condition's sea, without sampling error (issue 24, item 2a).
     pub captures_per_hour: f64,
+}
+
+/// Whether a split-time interval `split` [1/h] is used in place of the direct count `k` with its
+/// exact interval `direct` (D-DSA-10): fewer than [`DIRECT_ENOUGH`] events, the two intervals
+/// overlap, and the split-time interval is the narrower (hi/lo; an interval from 0 is
+/// unbounded in that ratio).
+pub fn split_time_decides(k: u64, direct: [f64; 2], split: [f64; 2]) -> bool {
+    let span = |c: [f64; 2]| {
+        if c[0] > 0.0 {
+            c[1] / c[0]
+        } else {
+            f64::INFINITY
+        }
+    };
+    k < DIRECT_ENOUGH
+        && split[1] >= direct[0]
+        && split[0] <= direct[1]
+        && !(k > 0 && span(direct) < span(split))
 }
 
 /// The event definitions, with their numbers, for outputs.
@@ -379,11 +397,11 @@ pub fn assess(
         let direct_ci = garwood(k, exposure_h.max(1e-12))?;
         let st = split[i].clone();
         // The split-time estimate unless the counts decide better or contradict it (D-DSA-10):
-        // with DIRECT_ENOUGH events the exact interval spans at most a factor 3.4, and an
-        // estimate whose interval misses the count's is refused by the simulation itself.
+        // with DIRECT_ENOUGH events the exact interval spans at most a factor 3.4; an estimate
+        // whose interval misses the count's is refused by the simulation itself; and of two
+        // consistent estimates the one with the narrower interval (the smaller hi/lo) is used.
         let ci_st = st.as_ref().map(|s| s.ci95_per_hour()).transpose()?;
-        let usable =
-            ci_st.filter(|c| k < DIRECT_ENOUGH && c[1] >= direct_ci[0] && c[0] <= direct_ci[1]);
+        let usable = ci_st.filter(|c| split_time_decides(k, direct_ci, *c));
         let (method, rate, ci, extrapolated) = match (&st, usable) {
             (Some(st), Some(c)) => (SPLIT_TIME, st.rate_per_hour(), c, None),
             _ => {

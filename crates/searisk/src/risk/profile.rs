@@ -15,8 +15,9 @@
 //! vbm_limit_kn_m = 1.2e5              # default: the IACS UR S11 wave moment
 //! max_hs_m = 4.0                      # operating limit: higher seas are cancelled sailings
 //! loss_of_control = "dsa"             # or "4dof", "surf-riding" or "off"
-//! dsa_budget_hours = 400.0            # "dsa": simulated hours over all conditions
-//! dsa_min_hours = 0.25                # "dsa": least simulated hours of a condition
+//! dsa_budget_hours = 80.0             # "dsa": simulated hours over all conditions (first stage)
+//! dsa_min_hours = 0.1                 # "dsa": least simulated hours of a condition
+//! dsa_refine_hours = 60.0             # "dsa": second stage, where the rates' upper ends come from
 //! dsa_seed = 1                        # "dsa": seed of the random seas
 //!
 //! [[leg]]
@@ -156,6 +157,13 @@ pub enum LossOfControl {
     Dsa,
 }
 
+/// Default first-stage hours of the loss-of-control table (`dsa_budget_hours`).
+pub const DEFAULT_BUDGET_HOURS: f64 = 80.0;
+/// Default least hours of a condition (`dsa_min_hours`).
+pub const DEFAULT_MIN_HOURS: f64 = 0.1;
+/// Default second-stage hours (`dsa_refine_hours`).
+pub const DEFAULT_REFINE_HOURS: f64 = 60.0;
+
 /// Settings of the direct-simulation loss-of-control table (`loss_of_control = "dsa"`,
 /// [`crate::risk::loss_of_control::table`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -172,18 +180,25 @@ pub struct TableSettings {
     pub gamma: f64,
     /// cosⁿ spreading exponent (None: long-crested).
     pub spreading_n: Option<u32>,
+    /// Simulated hours of the second stage, given to the conditions that carry the split-time
+    /// estimates' upper ends (0: none; [`crate::risk::loss_of_control::table`]).
+    #[serde(default)]
+    pub refine_hours: f64,
 }
 
 impl Default for TableSettings {
-    /// 400 simulated hours, at least 0.25 h a condition, seed 1, 200 components, γ 3.3, cos².
+    /// 80 simulated hours, at least 0.1 h a condition, then 60 h where the rates' upper ends
+    /// come from; seed 1, 200 components, γ 3.3, cos² (issue 24: until then 400 h by hours,
+    /// at least 0.25 h a condition, and no second stage).
     fn default() -> Self {
         TableSettings {
-            budget_hours: 400.0,
-            min_hours: 0.25,
+            budget_hours: DEFAULT_BUDGET_HOURS,
+            min_hours: DEFAULT_MIN_HOURS,
             seed: 1,
             components: 200,
             gamma: 3.3,
             spreading_n: Some(2),
+            refine_hours: DEFAULT_REFINE_HOURS,
         }
     }
 }
@@ -334,7 +349,7 @@ impl Profile {
         let dsa = TableSettings {
             budget_hours: require_in(
                 "profile.dsa_budget_hours",
-                p.dsa_budget_hours.unwrap_or(400.0),
+                p.dsa_budget_hours.unwrap_or(DEFAULT_BUDGET_HOURS),
                 0.01,
                 1e5,
                 false,
@@ -342,7 +357,7 @@ impl Profile {
             )?,
             min_hours: require_in(
                 "profile.dsa_min_hours",
-                p.dsa_min_hours.unwrap_or(0.25),
+                p.dsa_min_hours.unwrap_or(DEFAULT_MIN_HOURS),
                 0.001,
                 1e4,
                 false,
@@ -352,6 +367,14 @@ impl Profile {
             components: 200,
             gamma,
             spreading_n: spreading.map(|s| s.n()),
+            refine_hours: require_in(
+                "profile.dsa_refine_hours",
+                p.dsa_refine_hours.unwrap_or(DEFAULT_REFINE_HOURS),
+                0.0,
+                1e5,
+                false,
+                "h (0 to 100 000)",
+            )?,
         };
         let vbm_limit = p
             .vbm_limit_kn_m

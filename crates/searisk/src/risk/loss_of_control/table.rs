@@ -11,6 +11,16 @@
 //! that the interval of the yearly sum is not set by the calm, common sea states, while every
 //! condition, however rare, is simulated for at least T_min.
 //!
+//! **Second stage: effort where the rate's uncertainty comes from** (issue 24, item 3). With
+//! `refine_hours` R > 0, the conditions whose split-time upper ends h_c·λ_c,95 carry at least
+//! [`REFINE_SHARE`] of an event's sum (at most [`REFINE_MAX`] of them, by share; events whose
+//! summed upper end is below FI 1, [`DECIDED_PER_YEAR`], are decided and left) are simulated
+//! again, afresh and with other seeds, for T_c + R·s_c/Σs (s_c the condition's largest share),
+//! and their first entries are replaced. The re-run only lowers these conditions' weights
+//! h_c/T_c, so the direct counts' intervals are never widened by it; the split-time estimates
+//! of the conditions that decide the rate get more upcrossings, a higher level and more
+//! continuations. The first stage's hours in those conditions are spent and not counted.
+//!
 //! **Yearly frequency** F = Σ_c (h_c/T_c) k_c, with the interval of Fay & Feuer (1997) for a
 //! weighted sum of Poisson counts ([`crate::statistics::poisson::weighted_sum`]). Stability
 //! failure and capsize come from the split-time method ([`crate::broaching::dsa::split_time`]):
@@ -149,7 +159,49 @@ fn condition_seed(seed: u64, i: usize) -> u64 {
     z ^ (z >> 31)
 }
 
-/// Builds the table; `progress(done, total)` after each condition.
+/// Mixed into the seed of a refined condition, so that its second run draws new seas.
+const REFINE_SALT: u64 = 0x5EC0_17D5_7A6E;
+
+/// Least share of an event's summed split-time upper end for a condition to be refined.
+pub const REFINE_SHARE: f64 = 0.05;
+/// Most conditions refined.
+pub const REFINE_MAX: usize = 6;
+/// The yearly frequency below which an event's upper end needs no refining: the lower edge of
+/// the FSA frequency index 1 (FI = log₁₀ F + 6, docs/risk.md).
+pub const DECIDED_PER_YEAR: f64 = 1e-5;
+
+/// The conditions of a first-stage table to refine and their shares s_c (module comment), by
+/// share, largest first.
+pub fn refine_targets(entries: &[TableEntry]) -> Result<Vec<(usize, f64)>> {
+    let mut share = vec![0.0_f64; entries.len()];
+    for k in 0..N_EVENTS {
+        let mut upper = Vec::with_capacity(entries.len());
+        for e in entries {
+            upper.push(match &e.split_time[k] {
+                Some(st) => e.condition.hours_per_year * st.ci95_per_hour()?[1],
+                None => 0.0,
+            });
+        }
+        // An event whose whole upper end lies below FI 1 (10⁻⁵ a year) is decided already.
+        let total: f64 = upper.iter().sum();
+        if total >= DECIDED_PER_YEAR && total.is_finite() {
+            for (s, u) in share.iter_mut().zip(&upper) {
+                *s = s.max(u / total);
+            }
+        }
+    }
+    let mut chosen: Vec<(usize, f64)> = share
+        .into_iter()
+        .enumerate()
+        .filter(|(_, s)| *s >= REFINE_SHARE)
+        .collect();
+    chosen.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+    chosen.truncate(REFINE_MAX);
+    Ok(chosen)
+}
+
+/// Builds the table; `progress(done, total)` after each condition (the second stage's
+/// conditions are added to the total when it starts).
 pub fn build(
     vessel: &Vessel,
     gz: &EffectiveWaveGz,
@@ -165,58 +217,74 @@ pub fn build(
         .transpose()?;
     let ratio = dnv_tz_over_tp(settings.gamma);
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let entries = conditions
+    let total = std::sync::atomic::AtomicUsize::new(conditions.len());
+    let run = |c: &LossCondition, hours: f64, seed: u64| -> Result<TableEntry> {
+        let tp = c.tz / ratio;
+        let cond = Condition {
+            hs: c.hs,
+            tp,
+            gamma: settings.gamma,
+            spreading,
+            speed: c.speed,
+            heading: c.heading,
+        };
+        let opts = DsaOptions {
+            hours,
+            seed,
+            components: settings.components,
+            ..DsaOptions::default()
+        };
+        let r = assess(vessel, gz, &cond, &opts, &|_, _| {}).map_err(|e| {
+            Error::Numerical(format!(
+                "loss of control at H_s {} m, T_z {} s, {:.1} kn, heading {:.0}°: {e}",
+                c.hs,
+                c.tz,
+                crate::units::ms_to_knots(c.speed),
+                c.heading.to_degrees()
+            ))
+        })?;
+        let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        progress(d, total.load(std::sync::atomic::Ordering::Relaxed));
+        let mut counts = [0; N_EVENTS];
+        let mut extrapolated = [None; N_EVENTS];
+        let mut split: [Option<SplitTime>; N_EVENTS] = Default::default();
+        for (k, e) in r.events.iter().enumerate() {
+            counts[k] = e.count;
+            extrapolated[k] = e.extrapolated.map(|x| x.rate);
+            // Where the counts decided (D-DSA-10), the condition enters by its count.
+            split[k] = e.split_time.clone().filter(|_| e.method == SPLIT_TIME);
+        }
+        Ok(TableEntry {
+            condition: *c,
+            tp,
+            simulated_hours: r.simulated_hours,
+            counts,
+            extrapolated_per_hour: extrapolated,
+            split_time: split,
+            max_roll: r.max_roll,
+            max_heading_deviation: r.max_heading_deviation,
+        })
+    };
+    let mut entries = conditions
         .par_iter()
         .zip(&t)
         .enumerate()
-        .map(|(i, (c, &hours))| {
-            let tp = c.tz / ratio;
-            let cond = Condition {
-                hs: c.hs,
-                tp,
-                gamma: settings.gamma,
-                spreading,
-                speed: c.speed,
-                heading: c.heading,
-            };
-            let opts = DsaOptions {
-                hours,
-                seed: condition_seed(settings.seed, i),
-                components: settings.components,
-                ..DsaOptions::default()
-            };
-            let r = assess(vessel, gz, &cond, &opts, &|_, _| {}).map_err(|e| {
-                Error::Numerical(format!(
-                    "loss of control at H_s {} m, T_z {} s, {:.1} kn, heading {:.0}°: {e}",
-                    c.hs,
-                    c.tz,
-                    crate::units::ms_to_knots(c.speed),
-                    c.heading.to_degrees()
-                ))
-            })?;
-            let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            progress(d, conditions.len());
-            let mut counts = [0; N_EVENTS];
-            let mut extrapolated = [None; N_EVENTS];
-            let mut split: [Option<SplitTime>; N_EVENTS] = Default::default();
-            for (k, e) in r.events.iter().enumerate() {
-                counts[k] = e.count;
-                extrapolated[k] = e.extrapolated.map(|x| x.rate);
-                // Where the counts decided (D-DSA-10), the condition enters by its count.
-                split[k] = e.split_time.clone().filter(|_| e.method == SPLIT_TIME);
-            }
-            Ok(TableEntry {
-                condition: *c,
-                tp,
-                simulated_hours: r.simulated_hours,
-                counts,
-                extrapolated_per_hour: extrapolated,
-                split_time: split,
-                max_roll: r.max_roll,
-                max_heading_deviation: r.max_heading_deviation,
-            })
-        })
+        .map(|(i, (c, &hours))| run(c, hours, condition_seed(settings.seed, i)))
         .collect::<Result<Vec<_>>>()?;
+    if settings.refine_hours > 0.0 {
+        let targets = refine_targets(&entries)?;
+        let sum: f64 = targets.iter().map(|(_, s)| s).sum();
+        total.fetch_add(targets.len(), std::sync::atomic::Ordering::Relaxed);
+        // Each target's realisations run in parallel inside `assess`; the targets one by one.
+        for (i, share) in targets {
+            let hours = t[i] + settings.refine_hours * share / sum;
+            entries[i] = run(
+                &conditions[i],
+                hours,
+                condition_seed(settings.seed ^ REFINE_SALT, i),
+            )?;
+        }
+    }
     Ok(LossTable {
         settings: *settings,
         entries,
@@ -394,5 +462,70 @@ mod tests {
         let mut poisoned = t.clone();
         poisoned.entries[0].simulated_hours = 0.0;
         assert!(poisoned.validate().is_err());
+    }
+
+    /// A split-time estimate of `crossings` upcrossings in `hours`, every continued one with
+    /// critical rate `p` σ (σ 0.01 rad/s, 100 of them).
+    fn split(crossings: u64, hours: f64, p: f64) -> SplitTime {
+        let sigma = 0.01;
+        serde_json::from_value(serde_json::json!({
+            "excursion": "Roll",
+            "level": 0.1,
+            "crossings": crossings,
+            "hours": hours,
+            "sigma": sigma,
+            "sigma_dof": 2.0 * crossings as f64,
+            "record_sigma": [sigma, 2.0 * crossings as f64],
+            "weights": vec![1.0; 100],
+            "critical": vec![p * sigma; 100],
+            "failing": 100
+        }))
+        .unwrap()
+    }
+
+    /// The second stage refines the conditions that carry an event's upper end, by share, at
+    /// most REFINE_MAX of them, and leaves an event decided below FI 1.
+    #[test]
+    fn refinement_targets_the_upper_ends_of_undecided_events() {
+        let entry = |hours: f64, st: Option<SplitTime>, k: usize| {
+            let mut split: [Option<SplitTime>; N_EVENTS] = Default::default();
+            split[k] = st;
+            TableEntry {
+                counts: [0; N_EVENTS],
+                extrapolated_per_hour: [None; N_EVENTS],
+                split_time: split,
+                condition: LossCondition {
+                    hs: 3.0,
+                    tz: 7.0,
+                    speed: 10.0,
+                    heading: 0.0,
+                    hours_per_year: hours,
+                },
+                tp: 9.0,
+                simulated_hours: 1.0,
+                max_roll: 0.1,
+                max_heading_deviation: 0.1,
+            }
+        };
+        // Broaching (slot 1): P = e^{-2} per upcrossing, 50 an hour: 6.8 an hour. Condition 0
+        // meets it 100 h a year, condition 1 10 h, condition 2 0.01 h (below 5 % of the sum).
+        let b = || Some(split(50, 1.0, 2.0));
+        let mut entries = vec![
+            entry(100.0, b(), 1),
+            entry(10.0, b(), 1),
+            entry(0.01, b(), 1),
+        ];
+        // Capsize (slot 3): P = e^{-200}: decided, whatever its share.
+        entries.push(entry(100.0, Some(split(50, 1.0, 20.0)), 3));
+        let t = refine_targets(&entries).unwrap();
+        let picked: Vec<usize> = t.iter().map(|(i, _)| *i).collect();
+        assert_eq!(picked, vec![0, 1], "{t:?}");
+        assert!((t[0].1 / t[1].1 - 10.0).abs() < 1e-9, "{t:?}");
+        // At most REFINE_MAX, the largest shares first.
+        let many: Vec<TableEntry> = (0..10).map(|i| entry(10.0 + i as f64, b(), 1)).collect();
+        let t = refine_targets(&many).unwrap();
+        assert_eq!(t.len(), REFINE_MAX);
+        assert_eq!(t[0].0, 9);
+        assert!(t.windows(2).all(|w| w[0].1 >= w[1].1));
     }
 }

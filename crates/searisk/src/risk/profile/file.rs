@@ -38,12 +38,15 @@ pub struct ProfileTable {
     pub guidance_min_hs_m: Option<f64>,
     /// The craft's operating limit on H_s [m]: sea states above it are cancelled sailings.
     pub max_hs_m: Option<f64>,
-    /// `dsa`: simulated hours over all loss-of-control conditions (default 400).
+    /// `dsa`: simulated hours over all loss-of-control conditions, first stage (default 80).
     pub dsa_budget_hours: Option<f64>,
-    /// `dsa`: least simulated hours of a condition (default 0.25).
+    /// `dsa`: least simulated hours of a condition (default 0.1).
     pub dsa_min_hours: Option<f64>,
     /// `dsa`: seed of the random seas (default 1).
     pub dsa_seed: Option<u64>,
+    /// `dsa`: simulated hours of the second stage, in the conditions that carry the split-time
+    /// estimates' upper ends (default 60).
+    pub dsa_refine_hours: Option<f64>,
 }
 
 /// One `[[leg]]`.
