@@ -147,3 +147,65 @@ fn d13_climate_refuses_detrending_and_scaling() {
     let mean: f64 = row.split(',').nth(2).unwrap().parse().unwrap();
     assert!((mean - 23.0).abs() < 0.5, "{row}");
 }
+
+/// D5: an offsets hull was never checked against the particulars: a 400 m box, or one measured
+/// from the aft perpendicular, under the 88 m, 1239 t SuperSeaCat 3 gave strip results with no
+/// word. Each disagreement above 5 % is now a warning on stderr and in the output's header,
+/// naming both values; a hull that agrees gives none.
+#[test]
+fn d5_an_offsets_hull_that_disagrees_with_the_particulars_is_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let ship = std::fs::read_to_string(common::repo("ships/ssc3.toml")).unwrap();
+    assert!(ship.contains("generator = \"v\""));
+    let run = |name: &str, x0: f64, l: f64| {
+        let mut csv = String::from("x_m,z_m,y_m\n");
+        for k in 0..=10 {
+            let x = x0 + l * k as f64 / 10.0;
+            csv.push_str(&format!("{x},0,0\n{x},0,7.1\n{x},10.7,7.1\n"));
+        }
+        std::fs::write(dir.path().join(format!("{name}.csv")), csv).unwrap();
+        let toml = dir.path().join(format!("{name}.toml"));
+        let text = ship.replace(
+            "generator = \"v\"",
+            &format!("offsets_file = \"{name}.csv\""),
+        );
+        std::fs::write(&toml, text).unwrap();
+        let t = toml.to_str().unwrap().to_string();
+        let args = [
+            "stats",
+            "--ship",
+            &t,
+            "--speed-kn",
+            "20",
+            "--heading-deg",
+            "150",
+            "--hs",
+            "2.5",
+            "--tp",
+            "8",
+            "--format",
+            "csv",
+        ];
+        searisk(&args)
+    };
+    let o = run("b400", -200.0, 400.0);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (out, err) = (common::stdout(&o), stderr(&o));
+    for text in [&out, &err] {
+        assert!(text.contains("wetted length 400.00 m"), "{text}");
+        assert!(text.contains("ship.lpp_m = 88 m"), "{text}");
+    }
+    let o = run("bap", 0.0, 88.0);
+    assert!(
+        stderr(&o).contains("+44.00 m from amidships"),
+        "{}",
+        stderr(&o)
+    );
+    // 88 m from amidships: no word on the hull's length or origin.
+    let o = run("b88", -44.0, 88.0);
+    let err = stderr(&o);
+    assert!(
+        !err.contains("wetted length") && !err.contains("from amidships"),
+        "{err}"
+    );
+}

@@ -45,6 +45,7 @@ use crate::hull::generator::{generate, Particulars};
 use crate::hull::{Hull, SectionFamily};
 
 mod access;
+mod agreement;
 mod point;
 pub mod spec;
 use crate::units::{froude_number, knots_to_ms, GRAVITY, RHO_SEAWATER};
@@ -411,7 +412,12 @@ impl Ship {
                     Err(e) => return Err(e),
                 }
             }
-            (Some(HullSource::Offsets(_)), h) => h,
+            (Some(HullSource::Offsets(_)), h) => {
+                if let Some(h) = &h {
+                    warnings.extend(agreement::offsets_warnings(h, lpp, displacement, rho));
+                }
+                h
+            }
             (None, Some(_)) => {
                 return Err(Error::Inconsistent(
                     "an offsets hull was given for a ship file without a [hull] table".into(),
@@ -610,6 +616,16 @@ fn transverse_gm(
     warnings: &mut Vec<String>,
 ) -> Result<f64> {
     let hull_gm = hull.map(|h| h.hydrostatics(rho).km_t - kg);
+    // A hull whose KM is not finite cannot be stable or compared (issue 25, D5).
+    if let Some(h) = hull_gm.filter(|h| !h.is_finite()) {
+        return Err(Error::OutOfRange {
+            field: "ship.gm_t_m (KM − KG from the hull)".into(),
+            value: format!("{h}"),
+            allowed: "finite: the hull's waterplane or volume is degenerate at the design \
+                      draught; check its offsets"
+                .into(),
+        });
+    }
     match (s.gm_t_m, hull_gm) {
         (Some(g), hull_gm) => {
             let g = require_positive("ship.gm_t_m", g, "m")?;
