@@ -209,3 +209,74 @@ fn d5_an_offsets_hull_that_disagrees_with_the_particulars_is_named() {
         "{err}"
     );
 }
+
+/// A record CSV `time_s,<channel>` of `n` samples at `fs` [Hz] of a sine of amplitude `a` at
+/// `f` [Hz].
+fn sine_record(path: &std::path::Path, channel: &str, n: usize, fs: f64, f: f64, a: f64) {
+    let mut text = format!("time_s,{channel}\n");
+    for i in 0..n {
+        let t = i as f64 / fs;
+        text.push_str(&format!(
+            "{t},{}\n",
+            a * (2.0 * std::f64::consts::PI * f * t).sin()
+        ));
+    }
+    std::fs::write(path, text).unwrap();
+}
+
+/// D6: 16 samples at 48 kHz of a 1 kHz, 1 Pa tone gave −inf dB bands and the tone in the 4 kHz
+/// octave. A noise record shorter than one period of its lowest band's lower edge is refused,
+/// naming the band and the least duration; a long enough one measures the tone.
+#[test]
+fn d6_a_noise_record_too_short_for_its_bands_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let short = dir.path().join("n16.csv");
+    sine_record(&short, "p[Pa]", 16, 48_000.0, 1000.0, 1.0);
+    let s = short.to_str().unwrap();
+    for range in ["31.5:8000", "4000:8000"] {
+        let o = searisk(&["noise", s, "--band-range", range, "--format", "csv"]);
+        common::assert_bad_input(
+            &o,
+            &[
+                "noise record",
+                "shorter than the longest period",
+                "needs at least",
+            ],
+        );
+    }
+    // 0.5 s: the 1 kHz octave holds the tone, 1 Pa amplitude = 91.0 dB, and no level is -inf.
+    let long = dir.path().join("n05.csv");
+    sine_record(&long, "p[Pa]", 24_000, 48_000.0, 1000.0, 1.0);
+    let o = searisk(&["noise", long.to_str().unwrap(), "--format", "csv"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = common::stdout(&o);
+    assert!(!out.contains("inf") && !out.contains("NaN"), "{out}");
+    let row = out
+        .lines()
+        .find(|l| l.starts_with("p,1000,"))
+        .unwrap()
+        .to_string();
+    let leq: f64 = row.split(',').nth(3).unwrap().parse().unwrap();
+    assert!((leq - 90.97).abs() < 0.2, "{row}");
+}
+
+/// D7: an 8 ms vibration record read as 0 mm/s, "adverse comments not probable". A vibration
+/// record shorter than one period of the 1 Hz band's lower edge is refused; 4 s of a 12.5 Hz,
+/// 0.3 m/s² vibration reads its 2.70 mm/s RMS velocity (0.3/(2π·12.5)/√2).
+#[test]
+fn d7_a_vibration_record_too_short_for_the_evaluation_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let short = dir.path().join("v16.csv");
+    sine_record(&short, "a[m/s2]", 16, 2000.0, 12.5, 0.3);
+    let o = searisk(&["vibration", short.to_str().unwrap(), "--area-class", "A"]);
+    common::assert_bad_input(&o, &["vibration record", "1 Hz band needs at least"]);
+    let long = dir.path().join("v4.csv");
+    sine_record(&long, "a[m/s2]", 8000, 2000.0, 12.5, 0.3);
+    let o = searisk(&["vibration", long.to_str().unwrap(), "--area-class", "A"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        common::stdout(&o).contains("RMS velocity 2.70"),
+        "{}",
+        common::stdout(&o)
+    );
+}

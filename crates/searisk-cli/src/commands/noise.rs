@@ -111,6 +111,28 @@ pub fn run(a: &NoiseArgs) -> Result<String> {
     };
     let mut out = Vec::new();
     let mut incomplete = Vec::new();
+    // A band needs at least one period of its lowest frequency (issue 25, D6): 16 samples at
+    // 48 kHz gave a 1 kHz tone in the 4 kHz octave and −inf dB in the others.
+    let duration = chosen.first().map_or(0.0, |c| c.values.len() as f64 / r.fs);
+    let lower_edge = |centre: f64, per_octave: f64| {
+        centre / searisk::signal::acoustics::G.powf(0.5 / per_octave)
+    };
+    let long_enough =
+        |centre: f64, per_octave: f64| duration * lower_edge(centre, per_octave) >= 1.0;
+    // The lowest band sets the least record (the bands are sorted by frequency).
+    if let Some(b) = set
+        .first()
+        .filter(|b| !long_enough(b.centre_hz, per_octave))
+    {
+        bail!(
+            "noise record of {:.4} s is shorter than the longest period of its lowest band: the {} Hz \
+             band needs at least {:.4} s (allowed: a record of at least one period of the lowest \
+             band's lower edge; raise --band-range or give a longer record)",
+            duration,
+            b.nominal_hz,
+            1.0 / lower_edge(b.centre_hz, per_octave)
+        );
+    }
     for c in &chosen {
         let p = Periodogram::new(&c.values, r.fs)?;
         let nyq = p.nyquist();
@@ -128,6 +150,13 @@ pub fn run(a: &NoiseArgs) -> Result<String> {
                 incomplete.push(format!("{} Hz ({})", b.nominal_hz, c.name));
             }
             let (l, la) = p.band_levels(bands, b);
+            if !(l.is_finite() && la.is_finite()) {
+                incomplete.push(format!(
+                    "{} Hz ({}): no level (silent band)",
+                    b.nominal_hz, c.name
+                ));
+                continue;
+            }
             bl.push(BandJson {
                 nominal_hz: b.nominal_hz,
                 centre_hz: b.centre_hz,
@@ -138,6 +167,13 @@ pub fn run(a: &NoiseArgs) -> Result<String> {
         // NR from the octave bands 31.5 Hz–8 kHz (whatever --bands shows).
         let mut oct = Vec::new();
         for b in band_set(Bands::Octave, 31.5, 8000.0) {
+            if !long_enough(b.centre_hz, 1.0) {
+                incomplete.push(format!(
+                    "{} Hz octave left out of NR: the record is shorter than its longest period ({})",
+                    b.nominal_hz, c.name
+                ));
+                continue;
+            }
             if b.centre_hz > 0.85 * nyq {
                 incomplete.push(format!(
                     "{} Hz octave left out of NR ({})",
@@ -148,7 +184,10 @@ pub fn run(a: &NoiseArgs) -> Result<String> {
             if b.centre_hz * searisk::signal::acoustics::G.powf(0.5) > nyq {
                 incomplete.push(format!("{} Hz octave of NR ({})", b.nominal_hz, c.name));
             }
-            oct.push((b.nominal_hz, p.band_levels(Bands::Octave, &b).0));
+            let l = p.band_levels(Bands::Octave, &b).0;
+            if l.is_finite() {
+                oct.push((b.nominal_hz, l));
+            }
         }
         let nr = noise_rating(&oct);
         let laeq = p.laeq_db();
@@ -202,6 +241,9 @@ pub fn run(a: &NoiseArgs) -> Result<String> {
         format!("record: {}", a.record.display()),
         method.to_string(),
     ];
+    for n in &incomplete {
+        extra.push(format!("note: {n}"));
+    }
     if let Some((desc, l)) = &space {
         extra.push(format!(
             "space: {} ({desc}); limits: {}",

@@ -141,9 +141,31 @@ pub fn run(a: &VibrationArgs) -> Result<String> {
         ),
         &a.record,
     )?;
+    // The evaluation needs at least one period of its lowest band's lower edge (issue 25, D7):
+    // an 8 ms record read as 0 mm/s, "adverse comments not probable".
+    let duration = chosen.first().map_or(0.0, |c| c.values.len() as f64 / r.fs);
+    let per_octave = match settings.bands {
+        searisk::signal::human::Bands::Octave => 1.0,
+        searisk::signal::human::Bands::ThirdOctave => 3.0,
+    };
+    let lower_edge = settings.band.0 / searisk::signal::acoustics::G.powf(0.5 / per_octave);
+    anyhow::ensure!(
+        duration * lower_edge >= 1.0,
+        "vibration record of {duration:.4} s is shorter than the longest period of its lowest band: \
+         the {} Hz band needs at least {:.3} s (allowed: a vibration record of at least one period of \
+         the evaluation band's lower edge; ISO 6954 evaluates 1-80 Hz)",
+        settings.band.0,
+        1.0 / lower_edge
+    );
     let mut out = Vec::new();
     for c in &chosen {
         let v = analyse(&c.values, r.fs, &settings)?;
+        anyhow::ensure!(
+            v.weighted_velocity_rms.is_finite() && v.weighted_velocity_rms > 0.0,
+            "vibration record, channel `{}`: no vibration in the 1-80 Hz band (velocity 0): nothing \
+             to evaluate",
+            c.name
+        );
         let evaluation = class.map(|(cl, spaces, hi, lo)| EvaluationJson {
             source: "ISO 6954:2000 Table 1 (overall W_m-weighted RMS velocity, 1-80 Hz)",
             area_class: cl,
