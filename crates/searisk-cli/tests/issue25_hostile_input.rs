@@ -280,3 +280,128 @@ fn d7_a_vibration_record_too_short_for_the_evaluation_is_refused() {
         common::stdout(&o)
     );
 }
+
+/// Issue 25, item 8: the smaller ones, each with its own input.
+#[test]
+fn item8_offsets_errors_do_not_echo_the_file_named() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("secret.csv"),
+        "root:x:0:0:SECRET:/root:/bin/bash\n",
+    )
+    .unwrap();
+    let ship = std::fs::read_to_string(common::repo("ships/ssc3.toml"))
+        .unwrap()
+        .replace("generator = \"v\"", "offsets_file = \"secret.csv\"");
+    let p = dir.path().join("s.toml");
+    std::fs::write(&p, ship).unwrap();
+    let o = searisk(&["ship", p.to_str().unwrap()]);
+    common::assert_bad_input(&o, &["offsets line 1", "x_m,z_m,y_m"]);
+    assert!(!stderr(&o).contains("SECRET"), "{}", stderr(&o));
+}
+
+#[test]
+fn item8_climate_refuses_impossible_temperatures_and_humidities() {
+    let dir = tempfile::tempdir().unwrap();
+    for (channel, value, allowed) in [("T[degC]", -300.0, "-273.15"), ("RH[%]", 150.0, "0 to 100")]
+    {
+        let p = dir.path().join("c.csv");
+        let mut text = format!("time_s,{channel}\n");
+        for i in 0..100 {
+            let v = if i == 50 { value } else { 20.0 };
+            text.push_str(&format!("{i},{v}\n"));
+        }
+        std::fs::write(&p, text).unwrap();
+        let o = searisk(&["climate", p.to_str().unwrap()]);
+        common::assert_bad_input(&o, &["climate record", "sample 51", allowed]);
+    }
+}
+
+#[test]
+fn item8_a_window_of_eight_samples_is_kept_as_the_message_says() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("c.csv");
+    let mut text = String::from("time_s,T[degC]\n");
+    for i in 0..100 {
+        text.push_str(&format!("{i},21\n"));
+    }
+    std::fs::write(&p, text).unwrap();
+    let f = p.to_str().unwrap();
+    // Seconds 10 to 17: 8 samples, the least a window may keep.
+    let o = searisk(&[
+        "climate", f, "--start", "10", "--end", "17", "--format", "csv",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = searisk(&["climate", f, "--start", "10", "--end", "16"]);
+    common::assert_bad_input(&o, &["keep 7 samples", "at least 8"]);
+}
+
+#[test]
+fn item8_dsa_refuses_a_froude_number_beyond_the_models() {
+    // 70 kn on the 88 m SuperSeaCat 3 is Fn 1.23.
+    let o = searisk(&[
+        "dsa",
+        "broaching",
+        "--ship",
+        &common::repo("ships/ssc3.toml"),
+        "--speed-kn",
+        "70",
+        "--heading-deg",
+        "0",
+        "--hs",
+        "2",
+        "--tp",
+        "8",
+        "--hours",
+        "0.01",
+    ]);
+    common::assert_bad_input(&o, &["--speed-kn 70", "Fn 1.2", "at most 1"]);
+}
+
+#[test]
+fn item8_a_refinement_range_of_nan_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let refinement =
+        std::fs::read_to_string(common::root().join("crates/searisk/data/refinement.toml"))
+            .unwrap()
+            .replace("froude = [0.1, 0.7]", "froude = [nan, 0.7]");
+    assert!(refinement.contains("nan"));
+    std::fs::write(dir.path().join("r.toml"), refinement).unwrap();
+    let ship = format!(
+        "{}\n[model]\nrefinement = \"r.toml\"\n",
+        std::fs::read_to_string(common::repo("ships/ssc3.toml")).unwrap()
+    );
+    let p = dir.path().join("s.toml");
+    std::fs::write(&p, ship).unwrap();
+    let o = searisk(&["ship", p.to_str().unwrap()]);
+    common::assert_bad_input(&o, &["refinement range.froude", "finite"]);
+}
+
+#[test]
+fn item8_compare_refuses_a_wave_channel_it_does_not_have() {
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("rec.csv");
+    let o = simulate_record(&rec, &["--duration-s", "600"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r = rec.to_str().unwrap();
+    let out = dir.path().join("cmp");
+    let base = [
+        "compare",
+        r,
+        "--speed-kn",
+        "20",
+        "--heading-deg",
+        "180",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    let mut a = base.to_vec();
+    a.extend(["--wave", "no_such_channel"]);
+    common::assert_bad_input(&searisk(&a), &["--wave no_such_channel", "no such channel"]);
+    // `none` asks for the estimate from the motions, and says so.
+    let mut a = base.to_vec();
+    a.extend(["--wave", "none"]);
+    let o = searisk(&a);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(common::stdout(&o).contains("estimated from the motions"));
+}

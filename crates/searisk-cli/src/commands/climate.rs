@@ -97,6 +97,29 @@ pub fn run(a: &ClimateArgs) -> Result<String> {
             "%" => hb,
             _ => continue,
         };
+        // A temperature below absolute zero or a relative humidity outside 0–100 % is a broken
+        // sensor or a wrong unit, not a climate (issue 25, item 8).
+        let (lo, hi, what) = match c.unit {
+            "degC" => (
+                -273.15,
+                f64::INFINITY,
+                "degC (at least -273.15, absolute zero)",
+            ),
+            _ => (0.0, 100.0, "% (0 to 100, relative humidity)"),
+        };
+        if let Some((i, v)) = c
+            .values
+            .iter()
+            .enumerate()
+            .find(|(_, v)| !(**v >= lo && **v <= hi))
+        {
+            bail!(
+                "climate record, channel `{}`: sample {} is {v} {}; allowed: {what}",
+                c.name,
+                i + 1,
+                c.unit
+            );
+        }
         let s = summarise(&c.values, r.fs, b)?;
         t.rows.push(vec![
             c.name.clone().into(),

@@ -30,9 +30,10 @@ pub struct CompareArgs {
     /// Peak period [s].
     #[arg(long, value_name = "T", requires = "hs")]
     pub tp: Option<f64>,
-    /// The wave channel for the sea-state estimate.
-    #[arg(long, value_name = "CH", default_value = "wave")]
-    pub wave: String,
+    /// The wave channel for the sea-state estimate (default: `wave` where the record has one;
+    /// a channel named here must exist; `none`: estimate the sea from the motions).
+    #[arg(long, value_name = "CH")]
+    pub wave: Option<String>,
     /// Fit the viscous roll damping fraction to the roll channel (least squares).
     #[arg(long)]
     pub calibrate_roll: bool,
@@ -82,17 +83,24 @@ fn sea_from_wave(m: &Measured, name: &str, beta: f64, nperseg: usize) -> Result<
 pub fn run(a: &CompareArgs) -> Result<String> {
     let beta = inputs::heading(a.heading_deg)?;
     let mut m = measure(&a.trial)?;
+    // A wave channel asked for by name must be there (issue 25, item 8: a missing one fell
+    // back silently to estimating the sea from the motions).
+    if let Some(w) = a.wave.as_deref().filter(|w| *w != "none") {
+        m.record.channel(w).with_context(|| {
+            format!("--wave {w}: no such channel in the record (give `--wave none` to estimate the sea from the motions)")
+        })?;
+    }
+    // `none` names no channel: the sea is estimated from the motions.
+    let wave = a.wave.as_deref().unwrap_or("wave");
+    let wave = if wave == "none" { "" } else { wave };
     let (hs, tp, source) = match (a.hs, a.tp) {
         (Some(h), Some(t)) => (h, t, "given".to_string()),
-        _ if m.record.channel(&a.wave).is_ok() => {
-            let (h, t) = sea_from_wave(&m, &a.wave, beta, a.trial.nperseg)?;
+        _ if m.record.channel(wave).is_ok() => {
+            let (h, t) = sea_from_wave(&m, wave, beta, a.trial.nperseg)?;
             (
                 h,
                 t,
-                format!(
-                    "from the wave channel `{}` (Hs = 4 std, Tp from its peak)",
-                    a.wave
-                ),
+                format!("from the wave channel `{wave}` (Hs = 4 std, Tp from its peak)"),
             )
         }
         _ => {
@@ -214,7 +222,7 @@ pub fn run(a: &CompareArgs) -> Result<String> {
         2,
     )?;
     let mut files = vec![("comparison.csv", t.csv()?), ("comparison.svg", svg)];
-    if m.record.channel(&a.wave).is_ok() {
+    if m.record.channel(wave).is_ok() {
         let chans: Vec<(String, ResponseId, &'static str)> = m
             .channels
             .iter()
@@ -222,7 +230,7 @@ pub fn run(a: &CompareArgs) -> Result<String> {
             .collect();
         let recorded = crate::commands::comparison::RecordChannels {
             record: &m.record,
-            wave: &a.wave,
+            wave,
             channels: &chans,
             nperseg: a.trial.nperseg,
         };

@@ -91,6 +91,19 @@ fn broaching(a: &BroachingArgs) -> Result<String> {
     }
     let spreading = a.spreading_n.map(Spreading::cos_n).transpose()?;
     let l = crate::commands::broach::load(&a.ship)?;
+    // The models' range (issue 25, item 8): the ship file's speeds stop at Fn 1
+    // (searisk::ship::MAX_FROUDE); 70 kn on a 51 m hull is Fn 1.6.
+    let froude = knots_to_ms(speed) / (l.vessel.gravity() * l.vessel.length).sqrt();
+    if froude > searisk::ship::MAX_FROUDE {
+        anyhow::bail!(
+            "--speed-kn {speed}: Fn {froude:.3} is beyond the models' range (allowed: Fn at most \
+             {}, {:.1} kn for this ship)",
+            searisk::ship::MAX_FROUDE,
+            searisk::units::ms_to_knots(
+                searisk::ship::MAX_FROUDE * (l.vessel.gravity() * l.vessel.length).sqrt()
+            )
+        );
+    }
     let gz = l.vessel.effective_wave_gz()?;
     let cond = Condition {
         hs,

@@ -294,8 +294,10 @@ impl Record {
         let index = |time: f64| ((time - self.t0) * self.fs).clamp(0.0, n as f64);
         let i0 = start.map_or(0, |s| index(s).ceil() as usize);
         let i1 = end.map_or(n, |e| (index(e).floor() as usize + 1).min(n));
+        // At least 8 samples kept, as the message says (issue 25, item 8: `i1 > i0 + 8` asked
+        // for 9, and refused "8 samples of 8").
         ensure!(
-            i1 > i0 + 8,
+            i1 >= i0 + 8,
             "--start/--end keep {} samples of {n} (record {} to {} s); a window needs at least 8",
             i1.saturating_sub(i0),
             self.t0,

@@ -16,10 +16,14 @@ pub fn parse_offsets(text: &str, draught: f64) -> Result<Hull> {
             continue;
         }
         if !header {
+            // The line is not echoed (issue 25, item 8): `offsets_file` may name any file, and
+            // its first line (`root:x:0:0:…` of /etc/passwd) is none of the error's business.
             if l.replace(' ', "") != "x_m,z_m,y_m" {
                 return Err(Error::parse(format!(
-                    "offsets line {}: the header must be `x_m,z_m,y_m`, found `{l}`",
-                    i + 1
+                    "offsets line {}: the header must be `x_m,z_m,y_m` (found another first line \
+                     of {} characters: is this an offsets file?)",
+                    i + 1,
+                    l.chars().count()
                 )));
             }
             header = true;
@@ -33,9 +37,9 @@ pub fn parse_offsets(text: &str, draught: f64) -> Result<Hull> {
                 .parse()
                 .map_err(|_| {
                     Error::parse(format!(
-                        "offsets line {}: {name} `{}` is not a number",
+                        "offsets line {}: {name} is not a number ({} characters)",
                         i + 1,
-                        f[k]
+                        f[k].chars().count()
                     ))
                 })?;
             if !v.is_finite() {

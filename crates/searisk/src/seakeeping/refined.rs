@@ -40,6 +40,9 @@ use crate::numerics::{pitch_shape, sinc};
 use crate::ship::ModelCache;
 use crate::Ship;
 
+/// The keys of a refinement file's training ranges.
+pub const RANGE_KEYS: [&str; 4] = ["froude", "b_over_t", "cb", "cwp"];
+
 /// The features of the correction functions, in the order of every coefficient vector.
 pub const FEATURES: [&str; 6] = [
     "1",
@@ -209,6 +212,23 @@ impl Refinement {
                 value: k.clone(),
                 allowed: Factor::ALL.map(|f| f.key()).join(", "),
             });
+        }
+        // A training range of NaN made every ship "inside" it (issue 25, item 8).
+        for (k, [lo, hi]) in &self.range {
+            if !RANGE_KEYS.contains(&k.as_str()) {
+                return Err(Error::OutOfRange {
+                    field: format!("refinement range.{k}"),
+                    value: k.clone(),
+                    allowed: RANGE_KEYS.join(", "),
+                });
+            }
+            if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
+                return Err(Error::OutOfRange {
+                    field: format!("refinement range.{k}"),
+                    value: format!("[{lo}, {hi}]"),
+                    allowed: "[lo, hi], finite, lo ≤ hi".into(),
+                });
+            }
         }
         Ok(Coefficients(c))
     }
