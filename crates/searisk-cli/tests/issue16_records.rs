@@ -84,6 +84,13 @@ fn analyze_splits_whipping_and_detects_slams() {
         share > 0.0 && share < 0.6,
         "whipping share of the maximum {share}"
     );
+    // Issue 25, item 8: the share of the (negative) minimum is a share, 0 to 1, never negative:
+    // the bursts follow the crests, so the troughs owe nothing to whipping.
+    let share_min: f64 = w[1][7].parse().unwrap();
+    assert!(
+        (0.0..=1.0).contains(&share_min),
+        "whipping share of the minimum {share_min}"
+    );
     // Six pulses of 100 kPa, each 5 samples up and 20 down.
     let s = rows(&out.join("slams.csv"));
     assert_eq!(s.len() - 1, 6);

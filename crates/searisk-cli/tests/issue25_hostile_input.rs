@@ -405,3 +405,43 @@ fn item8_compare_refuses_a_wave_channel_it_does_not_have() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(common::stdout(&o).contains("estimated from the motions"));
 }
+
+/// Item 8: the whipping share of a negative moment was negative (−0.048 for a sine clipped at
+/// −8: the low-passed wave part overshoots the flat trough). A share is 0 to 1.
+#[test]
+fn item8_the_whipping_share_of_a_negative_moment_is_not_negative() {
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("clip.csv");
+    let mut text = String::from("time_s,moment[MN.m]\n");
+    for i in 0..30_000 {
+        let t = i as f64 / 50.0;
+        let m = (10.0 * (2.0 * std::f64::consts::PI * 0.15 * t).sin()).max(-8.0);
+        text.push_str(&format!("{t},{m}\n"));
+    }
+    std::fs::write(&rec, text).unwrap();
+    let out = dir.path().join("o");
+    let o = searisk(&[
+        "analyze",
+        rec.to_str().unwrap(),
+        "--whipping",
+        "moment",
+        "--split-frequency-hz",
+        "0.5",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(out.join("whipping.csv")).unwrap();
+    let row: Vec<f64> = csv
+        .lines()
+        .find(|l| l.starts_with("moment,"))
+        .unwrap()
+        .split(',')
+        .filter_map(|v| v.parse().ok())
+        .collect();
+    // split, max, max_wave, share_max, min, min_wave, share_min.
+    let (min, min_wave, share_min) = (row[4], row[5], row[6]);
+    assert!(min_wave < min && min < 0.0, "{row:?}");
+    assert_eq!(share_min, 0.0, "{row:?}");
+    assert!((0.0..=1.0).contains(&row[3]), "{row:?}");
+}

@@ -198,7 +198,11 @@ pub fn run(a: &AnalyzeArgs) -> Result<String> {
             .with_context(|| format!("--whipping {name}"))?;
         let mx = |v: &[f64]| v.iter().cloned().fold(f64::MIN, f64::max);
         let mn = |v: &[f64]| v.iter().cloned().fold(f64::MAX, f64::min);
-        let share = |total: f64, wave: f64| (total != 0.0).then(|| 1.0 - wave / total);
+        // The whipping's share of an extreme, 0 to 1 (issue 25, item 8): where the wave part
+        // alone reaches further than the total (a clipped trough, whipping against it), the
+        // whipping added nothing to that extreme, so 0, not a negative share.
+        let share =
+            |total: f64, wave: f64| (total != 0.0).then(|| (1.0 - wave / total).clamp(0.0, 1.0));
         whipping.rows.push(vec![
             c.name.clone().into(),
             split.into(),
