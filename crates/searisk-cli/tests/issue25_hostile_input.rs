@@ -445,3 +445,158 @@ fn item8_the_whipping_share_of_a_negative_moment_is_not_negative() {
     assert_eq!(share_min, 0.0, "{row:?}");
     assert!((0.0..=1.0).contains(&row[3]), "{row:?}");
 }
+
+/// D15: `resistance_coefficients = [1e12]` kept `dsa` busy for many minutes (a surge time
+/// constant of 1.4 µs for an explicit integrator). Such a `[propulsion]` is refused at once,
+/// naming the key, by every command that reads it.
+#[test]
+fn d15_a_propulsion_too_stiff_to_simulate_is_refused_at_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let ship = std::fs::read_to_string(common::repo("ships/ssc3.toml")).unwrap();
+    let stiff = ship.replace(
+        "resistance_coefficients = [0.0, 1570.0]",
+        "resistance_coefficients = [1e12]",
+    );
+    assert_ne!(stiff, ship);
+    let p = dir.path().join("stiff.toml");
+    std::fs::write(&p, stiff).unwrap();
+    let s = p.to_str().unwrap();
+    let started = std::time::Instant::now();
+    for args in [
+        vec![
+            "dsa",
+            "broaching",
+            "--ship",
+            s,
+            "--speed-kn",
+            "38",
+            "--heading-deg",
+            "30",
+            "--hs",
+            "3",
+            "--tp",
+            "8",
+            "--hours",
+            "0.05",
+        ],
+        vec!["ship", s],
+    ] {
+        common::assert_bad_input(
+            &searisk(&args),
+            &[
+                "propulsion.resistance_coefficients",
+                "surge time constant",
+                "at least 1 s",
+            ],
+        );
+    }
+    assert!(started.elapsed().as_secs() < 10, "{:?}", started.elapsed());
+}
+
+/// D2: the route's heading merge searched the merged list for every (segment, sector) pair:
+/// 20 000 waypoints in 8 sectors took 15 s. Sorted and merged in one pass, it is linear after
+/// the sort: the same route runs in well under the old time, even unoptimised.
+#[test]
+fn d2_a_route_of_many_waypoints_is_merged_in_linear_time() {
+    let dir = tempfile::tempdir().unwrap();
+    let n = 20_000;
+    let mut w = String::new();
+    for i in 0..n {
+        // A zig-zag westwards: courses alternate, so the relative headings are many.
+        let lat = 50.0 + if i % 2 == 0 { 0.01 } else { -0.01 } * (1 + i % 7) as f64;
+        let lon = -10.0 + i as f64 * 20.0 / n as f64;
+        w.push_str(&format!(
+            "{{name = \"w{i}\", lat_deg = {lat:.5}, lon_deg = {lon:.5}}},\n"
+        ));
+    }
+    let mut text = format!(
+        "[profile]\nname = \"q\"\ncriteria = \"nordforsk-fast-craft\"\npolicy = \"keep-speed\"\n\
+         loss_of_control = \"off\"\n[[leg]]\nname = \"L\"\nhours_per_year = 1000.0\n\
+         scatter = \"{}\"\n[leg.route]\nspeed_kn = 30.0\nheading_step_deg = 0\nwaypoints = [\n{w}]\n",
+        common::repo("profiles/irish-sea-scatter.csv")
+    );
+    for k in 0..8 {
+        text.push_str(&format!(
+            "[[leg.wave_sectors]]\nfrom_deg = {}\nprobability = 0.125\n",
+            45 * k
+        ));
+    }
+    let p = dir.path().join("route20k.toml");
+    std::fs::write(&p, text).unwrap();
+    let started = std::time::Instant::now();
+    let o = searisk(&["route", "--profile", p.to_str().unwrap(), "--format", "csv"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        started.elapsed().as_secs_f64() < 10.0,
+        "{:?}",
+        started.elapsed()
+    );
+}
+
+/// D3: a record's duplicate-name check scanned the earlier columns for each column: 60 000
+/// columns took 5 s, 200 000 about 50 s. A set makes it linear.
+#[test]
+fn d3_a_record_of_many_columns_is_checked_in_linear_time() {
+    let dir = tempfile::tempdir().unwrap();
+    let k = 60_000;
+    let mut text = String::from("time_s");
+    for i in 0..k {
+        text.push_str(&format!(",c{i}[degC]"));
+    }
+    text.push('\n');
+    let row = vec!["20"; k].join(",");
+    for j in 0..10 {
+        text.push_str(&format!("{j},{row}\n"));
+    }
+    let p = dir.path().join("wide.csv");
+    std::fs::write(&p, &text).unwrap();
+    let started = std::time::Instant::now();
+    let o = searisk(&["climate", p.to_str().unwrap(), "--format", "csv"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        started.elapsed().as_secs_f64() < 10.0,
+        "{:?}",
+        started.elapsed()
+    );
+    // A duplicate is still found.
+    let dup = text.replacen("c1[degC]", "c0[degC]", 1);
+    std::fs::write(&p, dup).unwrap();
+    common::assert_bad_input(
+        &searisk(&["climate", p.to_str().unwrap()]),
+        &["channel `c0` appears twice"],
+    );
+}
+
+/// D10: two records of the same file name in different folders gave duplicate merged columns
+/// (`x_heave` twice). Where the stems are shared, the file's place prefixes the name.
+#[test]
+fn d10_merged_channel_names_are_unique() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut files = Vec::new();
+    for d in ["d1x", "d2x"] {
+        std::fs::create_dir(dir.path().join(d)).unwrap();
+        let mut text = String::from("time_s,heave[m]\n");
+        for i in 0..400 {
+            text.push_str(&format!("{},{}\n", i as f64 / 20.0, i % 7));
+        }
+        let p = dir.path().join(d).join("x.csv");
+        std::fs::write(&p, text).unwrap();
+        files.push(p.to_str().unwrap().to_string());
+    }
+    let out = dir.path().join("mx.csv");
+    let o = searisk(&[
+        "merge",
+        &files[0],
+        &files[1],
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let header = std::fs::read_to_string(&out)
+        .unwrap()
+        .lines()
+        .find(|l| l.starts_with("time_s"))
+        .unwrap()
+        .to_string();
+    assert_eq!(header, "time_s,r1_heave[m],r2_heave[m]");
+}

@@ -148,22 +148,37 @@ pub fn run(a: &MergeArgs) -> Result<String> {
         channels + 1
     );
     let g: Vec<f64> = (0..n).map(|i| g0 + i as f64 / rate).collect();
-    // Names: unique; a name in several records is prefixed with its file's stem.
+    // Names: unique (issue 25, D10 and D3). A name in several records is prefixed with its
+    // file's stem, or with the file's place (`r2_`) where two files share a stem; the records
+    // holding each name are counted once, in a map, not searched per channel.
+    let mut holders: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
+    for r in &recs {
+        let mut own = std::collections::HashSet::new();
+        for ch in &r.channels {
+            if own.insert(ch.name.as_str()) {
+                *holders.entry(ch.name.as_str()).or_default() += 1;
+            }
+        }
+    }
+    let stems: Vec<String> = a.records.iter().map(|p| stem(p)).collect();
+    let stems_unique = stems.iter().collect::<std::collections::HashSet<_>>().len() == stems.len();
+    let mut used = std::collections::HashSet::new();
     let mut cols: Vec<(String, String, Vec<f64>)> = Vec::new();
     for (k, (r, c)) in recs.iter().zip(&clocks).enumerate() {
         for ch in &r.channels {
             if a.sync_channel.as_deref() == Some(ch.name.as_str()) {
                 continue;
             }
-            let clash = recs
-                .iter()
-                .enumerate()
-                .any(|(j, o)| j != k && o.channels.iter().any(|x| x.name == ch.name));
-            let name = if clash {
-                format!("{}_{}", stem(&a.records[k]), ch.name)
-            } else {
-                ch.name.clone()
+            let name = match holders.get(ch.name.as_str()) {
+                Some(&h) if h > 1 && stems_unique => format!("{}_{}", stems[k], ch.name),
+                Some(&h) if h > 1 => format!("r{}_{}", k + 1, ch.name),
+                _ => ch.name.clone(),
             };
+            anyhow::ensure!(
+                used.insert(name.clone()),
+                "{}: merged channel `{name}` would appear twice; rename a channel",
+                a.records[k].display()
+            );
             let si = resample(&ch.values, starts[k], r.fs, c, &g, 1.0 / rate)
                 .with_context(|| format!("{}: channel `{}`", a.records[k].display(), ch.name))?;
             let factor = unit(&ch.unit_written).map_or(1.0, |u| u.1);

@@ -130,16 +130,17 @@ pub fn parse_record(text: &str, source: &str, resample: Option<f64>) -> Result<R
         headers.get(0).unwrap_or("")
     );
     ensure!(headers.len() >= 2, "{source}: no channels after time_s");
-    let mut specs = Vec::new();
+    let mut specs: Vec<(String, String, &str, f64, Dimension)> = Vec::new();
+    // Names seen, in a set: one lookup per column (issue 25, D3: a scan of the earlier columns
+    // was quadratic, 50 s for 200 000 columns).
+    let mut seen = std::collections::HashSet::new();
     for (i, h) in headers.iter().enumerate().skip(1) {
         let (name, u) = parse_header(h, i, source)?;
         let Some((si, factor, dimension)) = unit(&u) else {
             bail!("{source}: column `{h}`: unknown unit `{u}`; known units: {UNITS}");
         };
         ensure!(
-            !specs
-                .iter()
-                .any(|(n, ..): &(String, String, &str, f64, Dimension)| *n == name),
+            seen.insert(name.clone()),
             "{source}: channel `{name}` appears twice"
         );
         specs.push((name, u, si, factor, dimension));

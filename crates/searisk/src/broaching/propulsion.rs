@@ -17,8 +17,13 @@ use super::surf_riding::{SurgeModel, Thrust};
 use crate::error::{require_in, Error, Result};
 pub use crate::ship::spec::PropulsionSpec;
 
+/// Least surge time constant (m + m_x)/(dR/du) [s] a `[propulsion]` may give.
+pub const MIN_SURGE_TIME_S: f64 = 1.0;
+
 impl PropulsionSpec {
-    /// The surge model for a ship of displacement Δ [kg]; errors name the key.
+    /// The surge model for a ship of displacement Δ [kg], validated; errors name the key. The
+    /// resistance must be positive and no stiffer than a surge time constant of
+    /// [`MIN_SURGE_TIME_S`] at 1–20 m/s.
     pub fn model(&self, displacement: f64) -> Result<SurgeModel> {
         let tau0 = require_in(
             "propulsion.thrust_tau0",
@@ -81,6 +86,26 @@ impl PropulsionSpec {
                     "propulsion.resistance_coefficients give R({u} m/s) = {} N; the resistance must be positive",
                     model.resistance(u)
                 )));
+            }
+            // A surge time constant (m + m_x)/(dR/du) of microseconds cannot be simulated by an
+            // explicit integrator in any time (issue 25, D15: resistance 1e12 kept `dsa` busy
+            // for many minutes); a ship's is tens of seconds.
+            let slope = (0..5)
+                .map(|m| (m + 1) as f64 * r[m] * u.powi(m as i32))
+                .sum::<f64>();
+            let tau = model.mass / slope;
+            if slope > 0.0 && tau < MIN_SURGE_TIME_S {
+                return Err(Error::OutOfRange {
+                    field: "propulsion.resistance_coefficients".into(),
+                    value: format!(
+                        "{:?}: a surge time constant (m + m_x)/(dR/du) of {tau:.3e} s at {u} m/s",
+                        self.resistance_coefficients
+                    ),
+                    allowed: format!(
+                        "at least {MIN_SURGE_TIME_S} s (a ship's is tens of seconds): check the \
+                         coefficients' units (N (s/m)^m)"
+                    ),
+                });
             }
         }
         Ok(model)

@@ -260,21 +260,29 @@ pub fn relative_heading_deg(course_deg: f64, wave_from_deg: f64) -> f64 {
 pub fn heading_weights(segments: &[Segment], sectors: &[(f64, f64)]) -> Vec<(f64, f64)> {
     let hours: f64 = segments.iter().map(|s| s.hours).sum();
     let total: f64 = sectors.iter().map(|s| s.1).sum();
-    let mut out: Vec<(f64, f64)> = Vec::new();
     if !(hours > 0.0 && total > 0.0) {
-        return out;
+        return Vec::new();
     }
+    // Every (segment, sector) pair, sorted, then equal headings merged in one pass: O(n log n)
+    // (issue 25, D2: a search of the merged list per pair was quadratic, 15 s for 20 000
+    // waypoints in 8 sectors).
+    let mut all: Vec<(f64, f64)> = Vec::with_capacity(segments.len() * sectors.len());
     for s in segments {
         for &(from, w) in sectors {
-            let beta = relative_heading_deg(s.course_deg, from);
-            let weight = s.hours / hours * w / total;
-            match out.iter_mut().find(|(b, _)| (b - beta).abs() < 1e-9) {
-                Some(e) => e.1 += weight,
-                None => out.push((beta, weight)),
-            }
+            all.push((
+                relative_heading_deg(s.course_deg, from),
+                s.hours / hours * w / total,
+            ));
         }
     }
-    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    all.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    for (beta, weight) in all {
+        match out.last_mut() {
+            Some(e) if (beta - e.0).abs() < 1e-9 => e.1 += weight,
+            _ => out.push((beta, weight)),
+        }
+    }
     out
 }
 
