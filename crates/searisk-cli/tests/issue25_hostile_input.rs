@@ -600,3 +600,68 @@ fn d10_merged_channel_names_are_unique() {
         .to_string();
     assert_eq!(header, "time_s,r1_heave[m],r2_heave[m]");
 }
+
+/// D11: records whose time stamps step by 1e299 s overflowed the merged sample count (the cast
+/// of inf and the +1), writing 0 samples with exit 0. The count is checked in floating point,
+/// and a result too large or empty is an error naming the cause.
+#[test]
+fn d11_the_merged_sample_count_cannot_overflow() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut files = Vec::new();
+    for k in 1..=2 {
+        let mut text = format!("time_s,x{k}[m]\n");
+        for i in 0..10 {
+            text.push_str(&format!("{:e},{}\n", i as f64 * 1e299, i % 3));
+        }
+        let p = dir.path().join(format!("h{k}.csv"));
+        std::fs::write(&p, text).unwrap();
+        files.push(p.to_str().unwrap().to_string());
+    }
+    let out = dir.path().join("mh.csv");
+    let o = searisk(&[
+        "merge",
+        &files[0],
+        &files[1],
+        "--rate",
+        "1e6",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    common::assert_bad_input(&o, &["merged record would hold", "lower --rate"]);
+    assert!(!out.exists());
+}
+
+/// D4: an offsets file of 2 000 stations took the strip model 15 s and 80 MB (20 000, over a
+/// minute). Stations are bounded at 400, and the bound is named.
+#[test]
+fn d4_offsets_stations_are_bounded() {
+    let dir = tempfile::tempdir().unwrap();
+    let n = 2000;
+    let mut csv = String::from("x_m,z_m,y_m\n");
+    for k in 0..n {
+        let x = -44.0 + 88.0 * k as f64 / (n - 1) as f64;
+        csv.push_str(&format!("{x},0,0\n{x},0,7.1\n{x},10.7,7.1\n"));
+    }
+    std::fs::write(dir.path().join("off2000.csv"), csv).unwrap();
+    let ship = std::fs::read_to_string(common::repo("ships/ssc3.toml"))
+        .unwrap()
+        .replace("generator = \"v\"", "offsets_file = \"off2000.csv\"");
+    let p = dir.path().join("st2000.toml");
+    std::fs::write(&p, ship).unwrap();
+    let started = std::time::Instant::now();
+    let o = searisk(&[
+        "rao",
+        "--ship",
+        p.to_str().unwrap(),
+        "--speed-kn",
+        "20",
+        "--heading-deg",
+        "150",
+        "--model",
+        "strip",
+        "--format",
+        "csv",
+    ]);
+    common::assert_bad_input(&o, &["offsets stations", "at most 400"]);
+    assert!(started.elapsed().as_secs() < 5, "{:?}", started.elapsed());
+}

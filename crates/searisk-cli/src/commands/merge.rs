@@ -137,15 +137,25 @@ pub fn run(a: &MergeArgs) -> Result<String> {
         Some(r) => searisk::error::require_in("--rate", r, 0.0, 1e6, true, "Hz")?,
         None => recs[0].fs,
     };
-    let n = ((g1 - g0) * rate).floor() as usize + 1;
     let channels: usize = recs
         .iter()
         .map(|r| r.channels.len() - usize::from(a.sync_channel.is_some()))
         .sum();
+    // The sample count in floating point first (issue 25, D11: spans of 1e300 s overflowed
+    // the cast and the +1, giving 0 samples and exit 0); an empty result is an error.
+    let samples = ((g1 - g0) * rate).floor() + 1.0;
     anyhow::ensure!(
-        n.saturating_mul(channels + 1) <= MAX_RESAMPLED_VALUES,
-        "the merged record would hold {n} samples x {} columns; lower --rate",
-        channels + 1
+        samples.is_finite() && samples * (channels + 1) as f64 <= MAX_RESAMPLED_VALUES as f64,
+        "the merged record would hold {samples:e} samples x {} columns (allowed: at most {} \
+         values); lower --rate",
+        channels + 1,
+        MAX_RESAMPLED_VALUES
+    );
+    let n = samples as usize;
+    anyhow::ensure!(
+        n >= 2,
+        "the merged record would hold {n} sample(s): the records overlap for less than one \
+         sample at {rate} Hz"
     );
     let g: Vec<f64> = (0..n).map(|i| g0 + i as f64 / rate).collect();
     // Names: unique (issue 25, D10 and D3). A name in several records is prefixed with its

@@ -6,6 +6,13 @@
 use super::{Hull, Section};
 use crate::error::{Error, Result};
 
+/// Most stations an offsets file may hold (issue 25, D4): the strip model solves a section per
+/// station, and 2 000 took 15 s and 80 MB; 20 000 over a minute. Naval architects' offsets have
+/// 20–60 stations.
+pub const MAX_STATIONS: usize = 400;
+/// Most points one station may hold.
+pub const MAX_POINTS_PER_STATION: usize = 200;
+
 /// Parses offsets CSV text (header `x_m,z_m,y_m`; `#` lines are comments).
 pub fn parse_offsets(text: &str, draught: f64) -> Result<Hull> {
     let mut rows: Vec<(f64, f64, f64)> = Vec::new();
@@ -67,6 +74,20 @@ pub fn parse_offsets(text: &str, draught: f64) -> Result<Hull> {
         while end < rows.len() && rows[end].0 == x {
             end += 1;
         }
+        if sections.len() == MAX_STATIONS {
+            return Err(Error::OutOfRange {
+                field: "offsets stations".into(),
+                value: format!("more than {MAX_STATIONS}"),
+                allowed: format!("at most {MAX_STATIONS} stations (20-60 are usual)"),
+            });
+        }
+        if end - start > MAX_POINTS_PER_STATION {
+            return Err(Error::OutOfRange {
+                field: format!("offsets station x = {x} m"),
+                value: format!("{} points", end - start),
+                allowed: format!("at most {MAX_POINTS_PER_STATION} points per station"),
+            });
+        }
         let half: Vec<(f64, f64)> = rows[start..end].iter().map(|r| (r.2, r.1)).collect();
         if half.len() < 2 || half.windows(2).any(|w| w[1].1 < w[0].1) {
             return Err(Error::parse(format!(
@@ -86,6 +107,27 @@ pub fn parse_offsets(text: &str, draught: f64) -> Result<Hull> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// D4: the stations are bounded, and the bound is named.
+    #[test]
+    fn offsets_stations_are_bounded() {
+        let box_of = |n: usize| {
+            let mut t = String::from("x_m,z_m,y_m\n");
+            for k in 0..n {
+                let x = -44.0 + 88.0 * k as f64 / (n - 1) as f64;
+                t += &format!("{x},0,0\n{x},0,7.1\n{x},10.7,7.1\n");
+            }
+            t
+        };
+        assert!(parse_offsets(&box_of(MAX_STATIONS), 2.6).is_ok());
+        let e = parse_offsets(&box_of(MAX_STATIONS + 1), 2.6)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("offsets stations") && e.contains("at most 400"),
+            "{e}"
+        );
+    }
 
     #[test]
     fn a_box_from_offsets_and_clear_errors() {
