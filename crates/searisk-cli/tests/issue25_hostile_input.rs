@@ -665,3 +665,94 @@ fn d4_offsets_stations_are_bounded() {
     common::assert_bad_input(&o, &["offsets stations", "at most 400"]);
     assert!(started.elapsed().as_secs() < 5, "{:?}", started.elapsed());
 }
+
+/// A 1PPS sync record: 5 V pulses of 0.1 s falling on the whole seconds, the one at `mark` s
+/// at 8 V, a `period` [s] apart; sampled at `fs` for `seconds`, with a sine channel `name`.
+fn pps_record(
+    path: &std::path::Path,
+    fs: f64,
+    seconds: f64,
+    period: f64,
+    name: &str,
+    glitch: Option<usize>,
+) {
+    let mut text = format!("time_s,sync[V],{name}[m]\n");
+    for i in 0..(fs * seconds) as usize {
+        let t = i as f64 / fs;
+        let next = (t / period).ceil() * period;
+        let mut v = if next - t > 0.0 && next - t < 0.1 * period {
+            if ((next / period).round() as i64) == 10 {
+                8.0
+            } else {
+                5.0
+            }
+        } else {
+            0.0
+        };
+        if glitch == Some(i) {
+            v = 100.0;
+        }
+        text.push_str(&format!("{t},{v},{}\n", t.sin()));
+    }
+    std::fs::write(path, text).unwrap();
+}
+
+/// D8: one 100 V sample on the sync channel became the GPS mark (a 2 s slip, exit 0). The mark
+/// must repeat the pulses' shape, and an edge off the second grid is left out of the fit: the
+/// records merge with no slip.
+#[test]
+fn d8_a_glitch_is_not_taken_for_the_gps_mark() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, g) = (dir.path().join("A.csv"), dir.path().join("G.csv"));
+    pps_record(&a, 200.0, 30.0, 1.0, "heave", None);
+    pps_record(&g, 1000.0, 30.0, 1.0, "acc", Some(12_345));
+    let out = dir.path().join("m.csv");
+    let o = searisk(&[
+        "merge",
+        a.to_str().unwrap(),
+        g.to_str().unwrap(),
+        "--sync-channel",
+        "sync",
+        "--out",
+        out.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // Both channels are sin(t) on their own time: merged on GPS time they agree.
+    let text = std::fs::read_to_string(&out).unwrap();
+    let mut worst = 0.0_f64;
+    for l in text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with("time_s"))
+    {
+        let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+        worst = worst.max((v[1] - v[2]).abs());
+    }
+    assert!(
+        worst < 0.02,
+        "heave and acc differ by up to {worst}: the records slipped"
+    );
+}
+
+/// D9: a 0.7 s pulse train was taken as 1PPS (drift −300 000 ppm, exit 0). The pulse period
+/// must be 1 s within 1 %.
+#[test]
+fn d9_a_pulse_train_that_is_not_1pps_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, p7) = (dir.path().join("A.csv"), dir.path().join("P7.csv"));
+    pps_record(&a, 200.0, 30.0, 1.0, "heave", None);
+    pps_record(&p7, 1000.0, 30.0, 0.7, "acc", None);
+    let out = dir.path().join("m7.csv");
+    let o = searisk(&[
+        "merge",
+        a.to_str().unwrap(),
+        p7.to_str().unwrap(),
+        "--sync-channel",
+        "sync",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    common::assert_bad_input(&o, &["sync pulse period", "1 s within 1 %"]);
+    assert!(!out.exists());
+}

@@ -6,8 +6,10 @@
 //! - **Edges**: the pulses are the runs above lo + ¼(top − lo) (lo: the 1st percentile, top:
 //!   the 99.5th, so that neither the marked pulse nor a spike sets it; the largest value where
 //!   the pulses are rarer); each pulse's falling edge is where it crosses half its own height
-//!   (linear interpolation between samples, so sub-sample); an edge within 0.5 s of the previous
-//!   one (a noisy pulse split in two) is dropped. A pulse high at the record's first sample
+//!   (linear interpolation between samples, so sub-sample); a run that starts within a pulse's
+//!   width of the previous run's end, and within 0.5 s of its edge (a noisy pulse split in two),
+//!   is its second half. The marked pulse must last half to twice the median pulse, and an edge
+//!   more than 0.1 s off the second grid is left out of the clock fit (a glitch, issue 25 D8). A pulse high at the record's first sample
 //!   keeps its falling edge; one cut by the record's end has none. The **marked** pulse is the
 //!   highest one, if it stands out of the others' median height by more than 20 % of it.
 //! - **Clock fit**: edge k is GPS second g_k = round((t_k − t_mark)/r₀) from the mark, r₀ the
@@ -70,7 +72,8 @@ pub fn pulses(x: &[f64], t0: f64, fs: f64) -> Result<Pulses> {
             i += 1;
         }
     }
-    let mut edges: Vec<(f64, f64)> = Vec::with_capacity(runs.len());
+    // (edge time, peak, width in samples, end sample).
+    let mut edges: Vec<(f64, f64, usize, usize)> = Vec::with_capacity(runs.len());
     for &(s, e, peak) in &runs {
         let half = lo + 0.5 * (peak - lo);
         // The last sample at or above half height, and the next one below.
@@ -86,25 +89,34 @@ pub fn pulses(x: &[f64], t0: f64, fs: f64) -> Result<Pulses> {
         };
         let t = t0 + (k as f64 + frac.clamp(0.0, 1.0)) / fs;
         // A pulse split in two by noise: one edge a second (the later, falling one kept).
+        // Only a run that starts within a pulse's width of the previous one's end is its other
+        // half (issue 25, D8: a glitch 0.35 s after a pulse moved that pulse's edge to itself).
         match edges.last_mut() {
-            Some((last, p)) if t - *last < 0.5 => {
+            Some((last, p, w, end)) if t - *last < 0.5 && s - *end <= *w => {
                 *last = t;
                 *p = f64::max(*p, peak);
+                *w += e - s;
+                *end = e;
             }
-            _ => edges.push((t, peak)),
+            _ => edges.push((t, peak, e - s, e)),
         }
     }
     let mut peaks: Vec<f64> = edges.iter().map(|r| r.1).collect();
     peaks.sort_by(f64::total_cmp);
+    let mut widths: Vec<usize> = edges.iter().map(|r| r.2).collect();
+    widths.sort_unstable();
+    // The mark repeats the pulses' shape (issue 25, D8): a candidate lasts half to twice the
+    // median pulse, so that a one-sample glitch, however high, is not taken for it.
     let marked = if peaks.len() >= 3 {
         let median = peaks[peaks.len() / 2];
-        let (k, best) = edges
+        let width = widths[widths.len() / 2] as f64;
+        edges
             .iter()
             .enumerate()
+            .filter(|(_, r)| (0.5 * width..=2.0 * width).contains(&(r.2 as f64)))
             .map(|(k, r)| (k, r.1))
             .max_by(|a, b| a.1.total_cmp(&b.1))
-            .unwrap_or((0, median));
-        (best - median > 0.2 * (median - lo)).then_some(k)
+            .and_then(|(k, best)| (best - median > 0.2 * (median - lo)).then_some(k))
     } else {
         None
     };
@@ -154,8 +166,14 @@ impl Clock {
     }
 }
 
+/// How far the pulse period may be from 1 s, as a fraction.
+pub const PPS_TOLERANCE: f64 = 0.01;
+/// How far from the one-second grid [s per second of period] an edge may lie and be fitted.
+pub const OFF_GRID: f64 = 0.1;
+
 /// Fits the clock of a record from its pulses (module comment): needs the mark and at least
-/// two pulses.
+/// two pulses, a period of 1 s within [`PPS_TOLERANCE`]; edges more than [`OFF_GRID`] off the
+/// second grid are left out.
 pub fn fit_clock(p: &Pulses) -> Result<Clock> {
     let Some(m) = p.marked else {
         return Err(Error::Missing {
@@ -183,10 +201,25 @@ pub fn fit_clock(p: &Pulses) -> Result<Clock> {
         .collect();
     per_second.sort_by(f64::total_cmp);
     let r0 = per_second.get(per_second.len() / 2).copied().unwrap_or(1.0);
+    // A 1PPS train comes every second (issue 25, D9: a 0.7 s train was fitted as a clock
+    // drifting −300 000 ppm).
+    if (r0 - 1.0).abs() > PPS_TOLERANCE {
+        return Err(Error::OutOfRange {
+            field: "sync pulse period".into(),
+            value: format!("{r0:.6} s"),
+            allowed: format!(
+                "1 s within {:.0} % (a 1PPS train; the clocks of acquisition systems drift by \
+                 parts per million)",
+                100.0 * PPS_TOLERANCE
+            ),
+        });
+    }
+    // Edges off the one-second grid (a glitch between pulses) are left out of the fit (D8).
     let pts: Vec<(f64, f64)> = p
         .edges
         .iter()
         .map(|&t| (((t - tm) / r0).round(), t))
+        .filter(|&(g, t)| ((t - tm) / r0 - g).abs() <= OFF_GRID)
         .collect();
     let n = pts.len() as f64;
     let (sg, st) = pts.iter().fold((0.0, 0.0), |(a, b), (g, t)| (a + g, b + t));
@@ -326,6 +359,46 @@ mod tests {
                 c.drift_ppm()
             );
         }
+    }
+
+    /// Issue 25, D8 and D9: a one-sample glitch higher than the mark is neither the mark nor
+    /// an edge of the fit; a train of 0.7 s is not 1PPS.
+    #[test]
+    fn a_glitch_is_not_the_mark_and_a_slow_train_is_not_1pps() {
+        let fs = 1000.0;
+        let mut x = pps(fs, 30.0, 0.0, 0.0, 10);
+        x[12_345] = 100.0;
+        let p = pulses(&x, 0.0, fs).unwrap();
+        let m = p.marked.expect("the mark");
+        assert!((p.edges[m] - 10.0).abs() < 2.0 / fs, "{}", p.edges[m]);
+        let c = fit_clock(&p).unwrap();
+        // The mark is the 10 s pulse: the record's time there; the glitch's edge is not fitted.
+        assert!(
+            (c.offset - 10.0).abs() < 2.0 / fs && c.drift_ppm().abs() < 5.0,
+            "{c:?}"
+        );
+        assert!(c.residual_rms < 1.0 / fs, "{c:?}");
+        assert_eq!(c.pulses, 29, "{c:?}");
+        // A train of one pulse every 0.7 s (the 10th at 8 V).
+        let slow: Vec<f64> = (0..30_000)
+            .map(|i| {
+                let t = i as f64 / fs;
+                let next = (t / 0.7).ceil() * 0.7;
+                if next - t > 0.0 && next - t < 0.05 {
+                    if ((next / 0.7).round() as i64) == 10 {
+                        8.0
+                    } else {
+                        5.0
+                    }
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let e = fit_clock(&pulses(&slow, 0.0, fs).unwrap())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("sync pulse period") && e.contains("0.7"), "{e}");
     }
 
     #[test]
