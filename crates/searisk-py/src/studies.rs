@@ -154,6 +154,7 @@ pub(crate) fn risk_json(
                 progress: true,
                 refresh: refresh_cache,
                 prefer: None,
+                cached_only: false,
             },
         )?;
         json_report(&s, &profile, &lt, &report, vbm_limit)

@@ -57,7 +57,21 @@ pub struct LossRun {
     /// Take a cached table made with these (larger) settings where there is one (`assess`
     /// takes the profile's full table after a `searisk risk` run).
     pub prefer: Option<searisk::risk::loss_of_control::table::TableSettings>,
+    /// Only a cached table: fail with [`NotCached`] rather than compute one.
+    pub cached_only: bool,
 }
+
+/// The error of a [`LossRun::cached_only`] run that found no cached table.
+#[derive(Debug)]
+pub struct NotCached;
+
+impl std::fmt::Display for NotCached {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("no cached loss-of-control table")
+    }
+}
+
+impl std::error::Error for NotCached {}
 
 /// Parses a profile; scatter files are read relative to `dir`. `builtin:irish-sea` is the
 /// example climate shipped with the tool (profiles/irish-sea-scatter.csv, compiled in), and is
@@ -229,6 +243,9 @@ fn loss_table(
             }
         }
     }
+    if run.cached_only {
+        return Err(NotCached.into());
+    }
     let gz = vessel.effective_wave_gz()?;
     let bar = run.then_bar(conditions.len(), "loss-of-control table");
     let table = build_loss_table(vessel, &gz, conditions, &profile.dsa, &|done, _| {
@@ -252,7 +269,10 @@ impl LossRun {
 
 /// Simulated hours of the quick loss-of-control table of `assess` (at least 0.02 h a
 /// condition).
-pub const ASSESS_DSA_HOURS: f64 = 10.0;
+pub const ASSESS_DSA_HOURS: f64 = 8.0;
+
+/// The heading grid [deg] of `assess`'s quick risk table.
+pub const ASSESS_HEADING_STEP_DEG: f64 = 30.0;
 
 /// The risk lines of `searisk assess`: the ship on the example Irish Sea climate and hours at
 /// the ship's own service speed (the profile's 38 kn are the SuperSeaCat 3's), with the
@@ -274,11 +294,9 @@ pub fn assess_lines(ship: &Ship, hull: Option<&Hull>) -> Result<(Vec<String>, Op
         ));
     };
     let mut profile = load_profile(IRISH_SEA_TOML, Path::new("profiles"))?;
-    // The quick table (cached), or the profile's full one where `searisk risk` has cached it.
+    // The profile's full table where `searisk risk` has cached it for these conditions, else
+    // the quick table (cached too) on a coarser heading grid.
     let full = profile.dsa;
-    profile.dsa.budget_hours = ASSESS_DSA_HOURS;
-    profile.dsa.min_hours = 0.02;
-    profile.dsa.refine_hours = 0.0;
     for leg in &mut profile.legs {
         leg.speeds = vec![(service, 1.0)];
     }
@@ -286,27 +304,70 @@ pub fn assess_lines(ship: &Ship, hull: Option<&Hull>) -> Result<(Vec<String>, Op
         *min_speed = min_speed.min(service);
     }
     let set = crate::inputs::criteria_set(&profile.criteria, ship.lpp())?;
-    let (lt, report, vbm_limit) = evaluate_on(
+    let cached = evaluate_on(
         ship,
         &set,
         hull,
         &profile,
         None,
         LossRun {
-            progress: true,
+            progress: false,
             refresh: false,
-            prefer: Some(full),
+            prefer: None,
+            cached_only: true,
         },
-    )?;
+    );
+    let (lt, report, vbm_limit) = match cached {
+        Err(e) if e.is::<NotCached>() => {
+            profile.dsa.budget_hours = ASSESS_DSA_HOURS;
+            profile.dsa.min_hours = 0.02;
+            profile.dsa.refine_hours = 0.0;
+            // The quick table's headings on a 30° grid (the profile's is 15°): half the
+            // conditions, the weighted mean heading kept (`route::on_grid`).
+            for leg in &mut profile.legs {
+                let deg: Vec<(f64, f64)> = leg
+                    .headings
+                    .iter()
+                    .map(|(b, w)| (b.to_degrees(), *w))
+                    .collect();
+                leg.headings = searisk::risk::route::on_grid(&deg, ASSESS_HEADING_STEP_DEG)
+                    .into_iter()
+                    .map(|(b, w)| (b.to_radians(), w))
+                    .collect();
+            }
+            evaluate_on(
+                ship,
+                &set,
+                hull,
+                &profile,
+                None,
+                LossRun {
+                    progress: true,
+                    refresh: false,
+                    prefer: None,
+                    cached_only: false,
+                },
+            )?
+        }
+        other => other?,
+    };
     let mut v = vec![format!(
         "risk on the example profile's climate and hours at the ship's service speed {} kn ({}, {} \
-         h/year; loss of control by direct simulation, {:.0} simulated hours, the profile's {} \
-         after searisk risk --profile profiles/irish-sea.toml):",
+         h/year; loss of control by direct simulation, {:.0} simulated hours{}):",
         crate::io::format_num(searisk::units::ms_to_knots(service)),
         profile.name,
         lt.hours_per_year,
         lt.loss_table_hours.unwrap_or(0.0),
-        full.budget_hours
+        if profile.dsa == full {
+            " from the profile's full table, cached by searisk risk".to_string()
+        } else {
+            format!(
+                ", a quick table on a {ASSESS_HEADING_STEP_DEG:.0} deg heading grid; searisk risk \
+                 --profile profiles/irish-sea.toml runs the profile's {} + {} h and assess then \
+                 takes it",
+                full.budget_hours, full.refine_hours
+            )
+        }
     )];
     for r in report
         .rows
@@ -409,6 +470,7 @@ pub fn run(a: &RiskArgs) -> Result<String> {
             progress: true,
             refresh: a.refresh_cache,
             prefer: None,
+            cached_only: false,
         },
     )?;
     let extra = [
