@@ -153,7 +153,6 @@ pub(crate) fn risk_json(
             LossRun {
                 progress: true,
                 refresh: refresh_cache,
-                prefer: None,
                 cached_only: false,
             },
         )?;

@@ -54,9 +54,6 @@ pub struct LossRun {
     pub progress: bool,
     /// Recompute it even where the cache has it.
     pub refresh: bool,
-    /// Take a cached table made with these (larger) settings where there is one (`assess`
-    /// takes the profile's full table after a `searisk risk` run).
-    pub prefer: Option<searisk::risk::loss_of_control::table::TableSettings>,
     /// Only a cached table: fail with [`NotCached`] rather than compute one.
     pub cached_only: bool,
 }
@@ -225,20 +222,14 @@ fn loss_table(
     };
     let key = key_for(&profile.dsa)?;
     if !run.refresh {
-        let preferred = run
-            .prefer
-            .map(|p| key_for(&p).map(|k| (p, k)))
-            .transpose()?;
-        for (settings, k) in preferred.into_iter().chain([(profile.dsa, key.clone())]) {
-            if let Some(t) = crate::cache::load::<LossTable>("loss-of-control", &k) {
-                // The cache is input too (issue 25, D14): a table that cannot have been built
-                // is recomputed, with a note.
-                match t.validate() {
-                    Ok(()) if t.covers(conditions) && t.settings == settings => return Ok(t),
-                    Ok(()) => {}
-                    Err(e) => {
-                        eprintln!("note: cached loss-of-control table refused ({e}); recomputing")
-                    }
+        if let Some(t) = crate::cache::load::<LossTable>("loss-of-control", &key) {
+            // The cache is input too (issue 25, D14): a table that cannot have been built is
+            // recomputed, with a note.
+            match t.validate() {
+                Ok(()) if t.covers(conditions) && t.settings == profile.dsa => return Ok(t),
+                Ok(()) => {}
+                Err(e) => {
+                    eprintln!("note: cached loss-of-control table refused ({e}); recomputing")
                 }
             }
         }
@@ -313,7 +304,6 @@ pub fn assess_lines(ship: &Ship, hull: Option<&Hull>) -> Result<(Vec<String>, Op
         LossRun {
             progress: false,
             refresh: false,
-            prefer: None,
             cached_only: true,
         },
     );
@@ -344,7 +334,6 @@ pub fn assess_lines(ship: &Ship, hull: Option<&Hull>) -> Result<(Vec<String>, Op
                 LossRun {
                     progress: true,
                     refresh: false,
-                    prefer: None,
                     cached_only: false,
                 },
             )?
@@ -469,7 +458,6 @@ pub fn run(a: &RiskArgs) -> Result<String> {
         LossRun {
             progress: true,
             refresh: a.refresh_cache,
-            prefer: None,
             cached_only: false,
         },
     )?;
