@@ -126,13 +126,21 @@ fn broaching(a: &BroachingArgs) -> Result<String> {
     })?;
     bar.finish_and_clear();
     let defs = definitions(&l.vessel, &opts);
+    let captures = searisk::broaching::dsa::captures_per_hour(&l.vessel, &cond, &opts)?;
     match a.format {
-        DsaFormat::Json => json(&l.ship, &r, &defs, a),
-        DsaFormat::Table => table(&l.ship, &r, &defs, a),
+        DsaFormat::Json => json(&l.ship, &r, captures, &defs, a),
+        DsaFormat::Table => table(&l.ship, &r, captures, &defs, a),
     }
 }
 
-fn json(ship: &searisk::Ship, r: &DsaResult, defs: &[String], a: &BroachingArgs) -> Result<String> {
+/// `captures`: the hazardous captures an hour by the encounter integral.
+fn json(
+    ship: &searisk::Ship,
+    r: &DsaResult,
+    captures: f64,
+    defs: &[String],
+    a: &BroachingArgs,
+) -> Result<String> {
     let events: Vec<serde_json::Value> = r
         .events
         .iter()
@@ -200,7 +208,7 @@ fn json(ship: &searisk::Ship, r: &DsaResult, defs: &[String], a: &BroachingArgs)
         "capsize_angle_deg": r.capsize_angle.to_degrees(),
         "stability_failure_angle_deg": r.failure_angle.to_degrees(),
         "max_lateral_acceleration_m_s2": r.max_lateral_acceleration,
-        "captures_per_hour_encounter_integral": r.captures_per_hour,
+        "captures_per_hour_encounter_integral": captures,
         "method": METHOD,
     });
     Ok(format!("{}\n", serde_json::to_string_pretty(&v)?))
@@ -209,6 +217,7 @@ fn json(ship: &searisk::Ship, r: &DsaResult, defs: &[String], a: &BroachingArgs)
 fn table(
     ship: &searisk::Ship,
     r: &DsaResult,
+    captures: f64,
     defs: &[String],
     a: &BroachingArgs,
 ) -> Result<String> {
@@ -290,8 +299,7 @@ fn table(
         r.max_heading_deviation.to_degrees()
     ));
     out.push_str(&format!(
-        "hazardous captures by the encounter integral (Longuet-Higgins waves above the capture floor, no sampling error): {:.4e}/h\n",
-        r.captures_per_hour
+        "hazardous captures by the encounter integral (Longuet-Higgins waves above the capture floor, no sampling error): {captures:.4e}/h\n"
     ));
     Ok(out)
 }

@@ -105,32 +105,21 @@ pub fn run(a: &NoiseArgs) -> Result<String> {
         &a.record,
     )?;
     let set = band_set(bands, lo, hi);
-    let per_octave = match bands {
-        Bands::Octave => 1.0,
-        Bands::ThirdOctave => 3.0,
-    };
     let mut out = Vec::new();
     let mut incomplete = Vec::new();
     // A band needs at least one period of its lowest frequency (issue 25, D6): 16 samples at
     // 48 kHz gave a 1 kHz tone in the 4 kHz octave and −inf dB in the others.
     let duration = chosen.first().map_or(0.0, |c| c.values.len() as f64 / r.fs);
-    let lower_edge = |centre: f64, per_octave: f64| {
-        centre / searisk::signal::acoustics::G.powf(0.5 / per_octave)
-    };
-    let long_enough =
-        |centre: f64, per_octave: f64| duration * lower_edge(centre, per_octave) >= 1.0;
+    let long_enough = |centre: f64, b: Bands| duration * b.lower_edge(centre) >= 1.0;
     // The lowest band sets the least record (the bands are sorted by frequency).
-    if let Some(b) = set
-        .first()
-        .filter(|b| !long_enough(b.centre_hz, per_octave))
-    {
+    if let Some(b) = set.first().filter(|b| !long_enough(b.centre_hz, bands)) {
         bail!(
             "noise record of {:.4} s is shorter than the longest period of its lowest band: the {} Hz \
              band needs at least {:.4} s (allowed: a record of at least one period of the lowest \
              band's lower edge; raise --band-range or give a longer record)",
             duration,
             b.nominal_hz,
-            1.0 / lower_edge(b.centre_hz, per_octave)
+            1.0 / bands.lower_edge(b.centre_hz)
         );
     }
     for c in &chosen {
@@ -146,7 +135,7 @@ pub fn run(a: &NoiseArgs) -> Result<String> {
                     b.nominal_hz
                 );
             }
-            if b.centre_hz * searisk::signal::acoustics::G.powf(0.5 / per_octave) > nyq {
+            if bands.upper_edge(b.centre_hz) > nyq {
                 incomplete.push(format!("{} Hz ({})", b.nominal_hz, c.name));
             }
             let (l, la) = p.band_levels(bands, b);
@@ -167,7 +156,7 @@ pub fn run(a: &NoiseArgs) -> Result<String> {
         // NR from the octave bands 31.5 Hz–8 kHz (whatever --bands shows).
         let mut oct = Vec::new();
         for b in band_set(Bands::Octave, 31.5, 8000.0) {
-            if !long_enough(b.centre_hz, 1.0) {
+            if !long_enough(b.centre_hz, Bands::Octave) {
                 incomplete.push(format!(
                     "{} Hz octave left out of NR: the record is shorter than its longest period ({})",
                     b.nominal_hz, c.name
@@ -181,7 +170,7 @@ pub fn run(a: &NoiseArgs) -> Result<String> {
                 ));
                 continue;
             }
-            if b.centre_hz * searisk::signal::acoustics::G.powf(0.5) > nyq {
+            if Bands::Octave.upper_edge(b.centre_hz) > nyq {
                 incomplete.push(format!("{} Hz octave of NR ({})", b.nominal_hz, c.name));
             }
             let l = p.band_levels(Bands::Octave, &b).0;

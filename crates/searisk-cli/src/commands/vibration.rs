@@ -144,11 +144,7 @@ pub fn run(a: &VibrationArgs) -> Result<String> {
     // The evaluation needs at least one period of its lowest band's lower edge (issue 25, D7):
     // an 8 ms record read as 0 mm/s, "adverse comments not probable".
     let duration = chosen.first().map_or(0.0, |c| c.values.len() as f64 / r.fs);
-    let per_octave = match settings.bands {
-        searisk::signal::human::Bands::Octave => 1.0,
-        searisk::signal::human::Bands::ThirdOctave => 3.0,
-    };
-    let lower_edge = settings.band.0 / searisk::signal::acoustics::G.powf(0.5 / per_octave);
+    let lower_edge = settings.bands.lower_edge(settings.band.0);
     anyhow::ensure!(
         duration * lower_edge >= 1.0,
         "vibration record of {duration:.4} s is shorter than the longest period of its lowest band: \

@@ -232,10 +232,22 @@ pub struct DsaResult {
     pub failure_angle: f64,
     /// Largest lateral specific force at the highest location where people may be [m/s²].
     pub max_lateral_acceleration: f64,
-    /// Hazardous captures met an hour by the encounter integral ([`encounters`]): local waves
-    /// whose surge force reaches the capture floor, from the Longuet-Higgins density of the
-    /// condition's sea, without sampling error (issue 24, item 2a).
-    pub captures_per_hour: f64,
+}
+
+/// Hazardous captures met an hour in the condition by the encounter integral ([`encounters`]):
+/// local waves whose surge force reaches the capture floor, from the Longuet-Higgins density of
+/// the condition's JONSWAP sea, without sampling error (issue 24, item 2a). Reported beside the
+/// simulated count; not part of [`assess`], whose tables do not use it (D-DSA-11).
+pub fn captures_per_hour(vessel: &Vessel, cond: &Condition, opts: &DsaOptions) -> Result<f64> {
+    encounters::captures_per_hour(
+        vessel,
+        &capture_floor(vessel, cond, opts)?,
+        cond.hs,
+        cond.tp * crate::waves::periods::dnv_tz_over_tp(cond.gamma),
+        crate::broaching::sgisc::WaveShape::jonswap(cond.gamma)?,
+        cond.speed,
+        cond.heading,
+    )
 }
 
 /// Whether a split-time interval `split` [1/h] is used in place of the direct count `k` with its
@@ -438,15 +450,6 @@ pub fn assess(
         capsize_angle: capsize,
         failure_angle: failure,
         max_lateral_acceleration: fold(|r| r.max_lateral_acceleration),
-        captures_per_hour: encounters::captures_per_hour(
-            vessel,
-            &floor,
-            cond.hs,
-            cond.tp * crate::waves::periods::dnv_tz_over_tp(cond.gamma),
-            crate::broaching::sgisc::WaveShape::jonswap(cond.gamma)?,
-            cond.speed,
-            cond.heading,
-        )?,
     })
 }
 

@@ -585,20 +585,25 @@ pub fn simulate(
     Ok(out)
 }
 
+/// The built-in SuperSeaCat 3's 4-DOF model on its generated hull, for tests.
+#[cfg(test)]
+pub(crate) fn ssc3_vessel() -> Vessel {
+    let ship = Ship::from_toml(crate::ship::SSC3_TOML).unwrap();
+    let hull = ship.generated_hull().unwrap().unwrap();
+    Vessel::new(&ship, &hull).unwrap()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::broaching::integrate::Dynamics;
-    use crate::ship::SSC3_TOML;
 
     #[test]
     fn equations_are_odd_under_port_starboard_mirroring() {
         // Mirroring (v, p, r, φ, χ, δ) → −(…) at the mirrored heading must give exactly the
         // mirrored derivatives: a sign slip in a wave load, GZ, steering or coefficient term
         // would break it.
-        let ship = Ship::from_toml(SSC3_TOML).unwrap();
-        let hull = ship.generated_hull().unwrap().unwrap();
-        let v = Vessel::new(&ship, &hull).unwrap();
+        let v = ssc3_vessel();
         let a = v.prepare(132.0, 6.0, 0.3).unwrap();
         let b = v.prepare(132.0, 6.0, -0.3).unwrap();
         for kind in [ModelKind::FourDof, ModelKind::RollYaw] {

@@ -242,8 +242,9 @@ impl EventNames {
         surf_riding: bool,
         four_dof: bool,
     ) -> Self {
-        let checks: Vec<String> = plan
-            .evaluate(set, ship, &vec![Moments::default(); plan.responses().len()])
+        // The plan's checks once (their names and points; the moments do not matter here).
+        let evaluated = plan.evaluate(set, ship, &vec![Moments::default(); plan.responses().len()]);
+        let checks: Vec<String> = evaluated
             .iter()
             .map(|c| {
                 let n = &set.criteria[c.criterion].name;
@@ -256,8 +257,7 @@ impl EventNames {
             .collect();
         // The event counts behind a slamming or green-water criterion at a point (the same
         // point's `slamming@P` / `green_water@P`), so that its hours are not costed again.
-        let counted: Vec<Option<String>> = plan
-            .evaluate(set, ship, &vec![Moments::default(); plan.responses().len()])
+        let counted: Vec<Option<String>> = evaluated
             .iter()
             .map(|c| {
                 let p = &ship.points[c.point?];

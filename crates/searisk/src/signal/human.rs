@@ -205,6 +205,26 @@ pub enum Bands {
     ThirdOctave,
 }
 
+impl Bands {
+    /// The exponent h of a band's edges f_c·10^{±h}: 3/20 (octave) or 1/20 (one-third octave).
+    pub fn half_width_exponent(self) -> f64 {
+        match self {
+            Bands::Octave => 3.0 / 20.0,
+            Bands::ThirdOctave => 1.0 / 20.0,
+        }
+    }
+
+    /// The lower edge f_c·10^{−h} [Hz] of the band of centre f_c [Hz].
+    pub fn lower_edge(self, centre: f64) -> f64 {
+        centre * 10f64.powf(-self.half_width_exponent())
+    }
+
+    /// The upper edge f_c·10^{h} [Hz] of the band of centre f_c [Hz].
+    pub fn upper_edge(self, centre: f64) -> f64 {
+        centre * 10f64.powf(self.half_width_exponent())
+    }
+}
+
 /// Band RMS levels from a one-sided PSD (frequencies [Hz] uniformly spaced, density
 /// [unit²/Hz]) between `f_lo` and `f_hi` [Hz]: (centre, lower edge, upper edge, RMS).
 pub fn band_levels(
@@ -214,10 +234,11 @@ pub fn band_levels(
     f_lo: f64,
     f_hi: f64,
 ) -> Vec<(f64, f64, f64, f64)> {
-    let (step, half) = match bands {
-        Bands::Octave => (3, 3.0 / 20.0),
-        Bands::ThirdOctave => (1, 1.0 / 20.0),
+    let step = match bands {
+        Bands::Octave => 3,
+        Bands::ThirdOctave => 1,
     };
+    let half = bands.half_width_exponent();
     let df = if freq.len() > 1 {
         freq[1] - freq[0]
     } else {

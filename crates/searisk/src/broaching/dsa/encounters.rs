@@ -175,9 +175,7 @@ mod tests {
     /// length where the floor is the gentlest steepness counts every wave steeper than it.
     #[test]
     fn captures_need_a_floor_the_sea_can_reach() {
-        let ship = crate::Ship::from_toml(crate::ship::SSC3_TOML).unwrap();
-        let hull = ship.generated_hull().unwrap().unwrap();
-        let v = Vessel::new(&ship, &hull).unwrap();
+        let v = crate::broaching::four_dof::ssc3_vessel();
         let shape = WaveShape::jonswap(3.3).unwrap();
         let none = CaptureFloor::none(v.length);
         assert_eq!(

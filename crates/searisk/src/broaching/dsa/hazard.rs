@@ -304,13 +304,8 @@ pub fn lateral_specific_force(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ship::{Ship, SSC3_TOML};
 
-    fn vessel() -> Vessel {
-        let ship = Ship::from_toml(SSC3_TOML).unwrap();
-        let hull = ship.generated_hull().unwrap().unwrap();
-        Vessel::new(&ship, &hull).unwrap()
-    }
+    use crate::broaching::four_dof::ssc3_vessel as vessel;
 
     /// The floor is the least force whose band holds the ship: just above it the band
     /// captures, just below it does not; a ship faster than every wave of the table up to the

@@ -436,13 +436,8 @@ impl Dynamics<9> for IrregularEquations<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ship::{Ship, SSC3_TOML};
 
-    fn vessel() -> Vessel {
-        let ship = Ship::from_toml(SSC3_TOML).unwrap();
-        let hull = ship.generated_hull().unwrap().unwrap();
-        Vessel::new(&ship, &hull).unwrap()
-    }
+    use crate::broaching::four_dof::ssc3_vessel as vessel;
 
     /// One component is a regular wave: the loads equal the regular model's at every heading
     /// and position (ξ = X cos μ + … − ct + ε/k is the regular model's position from a trough),
